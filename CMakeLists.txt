@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.25)
+project(sceam VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# One instruction set for every machine of the class, so that results and benchmarks
+# are comparable across machines; never -march=native.
+set(SCEAM_ARCH_FLAGS -march=x86-64-v3 -ffp-contract=off CACHE STRING "Target ISA flags")
+add_compile_options(${SCEAM_ARCH_FLAGS})
+add_compile_options(-Wall -Wextra -Wpedantic -Werror=return-type -Werror=switch
+                    -Werror=uninitialized)
+
+option(SCEAM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(SCEAM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# Where the shared test data lives (../shared beside the checkout, in CI too).
+set(SCEAM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared data and anchors")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PNG REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(sim)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+add_subdirectory(bench)
