@@ -1,8 +1,12 @@
 #include <CLI/CLI.hpp>
 
+#include "commands.hpp"
+
 int main(int argc, char** argv) {
-  CLI::App app{"sceam-sim: the sceam simulator and command-line tools"};
+  CLI::App app{"sceam-sim: explore floor plans and laser logs with the sceam pipeline"};
   app.require_subcommand(1);
+  sceam::sim::AddViewpointsCommand(app);
+  sceam::sim::AddReplayCommand(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

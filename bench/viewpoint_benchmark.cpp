@@ -1,0 +1,98 @@
+// The floor-plan viewpoint pipeline, stage by stage and whole, on the reference's
+// house_seed0 — the plan the Python anchor (shared/anchors/python_ref) is timed on.
+// Buffers are reused across iterations (page faults cost ~7 µs here); quote medians:
+//   build/bin/viewpoint_benchmark --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "sceam/exploration/viewpoint_detector.hpp"
+#include "sceam/gp/gaussian_process.hpp"
+#include "sceam/io/floor_plan_json.hpp"
+
+namespace sceam {
+namespace {
+
+const MultiPolygon& HousePlan() {
+  static const MultiPolygon plan = [] {
+    std::ifstream file(std::string(SCEAM_SHARED_DIR) + "/anchors/plans/house_seed0.json");
+    std::stringstream text;
+    text << file.rdbuf();
+    Result<FloorPlan> parsed = ParseFloorPlanJson(text.str());
+    if (!parsed) std::abort();
+    return parsed->regions;
+  }();
+  return plan;
+}
+
+ViewpointOptions MethodAt(int samples, int mesh, bool variance) {
+  ViewpointOptions options = ViewpointOptions::Method();
+  options.sampling.samples = samples;
+  options.mesh.size = mesh;
+  options.mesh.compute_variance = variance;
+  return options;
+}
+
+// Reports each stage's mean time in ms as a counter beside the whole pipeline's.
+void Pipeline(benchmark::State& state, const ViewpointOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  std::map<std::string, double> stage_ms;
+  Clock::time_point stage_start;
+  auto on_stage_done = [&](std::string_view stage) {
+    const Clock::time_point now = Clock::now();
+    stage_ms[std::string(stage)] += std::chrono::duration<double, std::milli>(now - stage_start).count();
+    stage_start = now;
+  };
+  std::size_t viewpoints = 0;
+  for (auto _ : state) {
+    stage_start = Clock::now();
+    ViewpointResult result = DetectViewpoints(HousePlan(), options, std::nullopt, on_stage_done);
+    viewpoints = result.viewpoints.size();
+    benchmark::DoNotOptimize(result);
+  }
+  state.counters["viewpoints"] = static_cast<double>(viewpoints);
+  for (const auto& [stage, total] : stage_ms) {
+    state.counters[stage + "_ms"] = total / static_cast<double>(state.iterations());
+  }
+}
+
+void BM_MethodPreset(benchmark::State& state) { Pipeline(state, MethodAt(300, 100, false)); }
+void BM_MethodPresetWithVariance(benchmark::State& state) { Pipeline(state, MethodAt(300, 100, true)); }
+void BM_Method1000x500(benchmark::State& state) { Pipeline(state, MethodAt(1000, 500, false)); }
+void BM_Method1000x500WithVariance(benchmark::State& state) { Pipeline(state, MethodAt(1000, 500, true)); }
+void BM_Defaults(benchmark::State& state) { Pipeline(state, ViewpointOptions::Defaults()); }
+
+// The mean prediction alone, the stage that dominates.
+void BM_PredictMean(benchmark::State& state) {
+  const int samples = static_cast<int>(state.range(0));
+  const int size = static_cast<int>(state.range(1));
+  const ViewpointResult fitted = DetectViewpoints(HousePlan(), MethodAt(samples, 2, false));
+  GaussianProcess process(ViewpointOptions::Method().gp);
+  Eigen::VectorXd targets = Eigen::Map<const Eigen::VectorXd>(fitted.training.depths.data(),
+                                                              static_cast<Eigen::Index>(fitted.training.depths.size()));
+  process.Fit(fitted.training.points, targets);
+  const MeshGrid grid{Bounds(fitted.prepared), size, size};
+  MeshValues mean;
+  for (auto _ : state) {
+    process.PredictOnGrid(grid, mean, nullptr);
+    benchmark::DoNotOptimize(mean.data());
+  }
+  state.counters["ns_per_kernel_entry"] = benchmark::Counter(
+      static_cast<double>(samples) * size * size, benchmark::Counter::kIsIterationInvariantRate |
+                                                      benchmark::Counter::kInvert);
+}
+
+BENCHMARK(BM_MethodPreset)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MethodPresetWithVariance)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Method1000x500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Method1000x500WithVariance)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Defaults)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PredictMean)->Args({300, 100})->Args({1000, 500})->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace sceam
+
+BENCHMARK_MAIN();
