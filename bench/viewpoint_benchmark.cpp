@@ -9,6 +9,7 @@
 #include <map>
 #include <sstream>
 
+#include "sceam/common/allocator_tuning.hpp"
 #include "sceam/exploration/viewpoint_detector.hpp"
 #include "sceam/gp/gaussian_process.hpp"
 #include "sceam/io/floor_plan_json.hpp"
@@ -43,7 +44,8 @@ void Pipeline(benchmark::State& state, const ViewpointOptions& options) {
   Clock::time_point stage_start;
   auto on_stage_done = [&](std::string_view stage) {
     const Clock::time_point now = Clock::now();
-    stage_ms[std::string(stage)] += std::chrono::duration<double, std::milli>(now - stage_start).count();
+    stage_ms[std::string(stage)] +=
+        std::chrono::duration<double, std::milli>(now - stage_start).count();
     stage_start = now;
   };
   std::size_t viewpoints = 0;
@@ -60,9 +62,13 @@ void Pipeline(benchmark::State& state, const ViewpointOptions& options) {
 }
 
 void BM_MethodPreset(benchmark::State& state) { Pipeline(state, MethodAt(300, 100, false)); }
-void BM_MethodPresetWithVariance(benchmark::State& state) { Pipeline(state, MethodAt(300, 100, true)); }
+void BM_MethodPresetWithVariance(benchmark::State& state) {
+  Pipeline(state, MethodAt(300, 100, true));
+}
 void BM_Method1000x500(benchmark::State& state) { Pipeline(state, MethodAt(1000, 500, false)); }
-void BM_Method1000x500WithVariance(benchmark::State& state) { Pipeline(state, MethodAt(1000, 500, true)); }
+void BM_Method1000x500WithVariance(benchmark::State& state) {
+  Pipeline(state, MethodAt(1000, 500, true));
+}
 void BM_Defaults(benchmark::State& state) { Pipeline(state, ViewpointOptions::Defaults()); }
 
 // The mean prediction alone, the stage that dominates.
@@ -71,8 +77,8 @@ void BM_PredictMean(benchmark::State& state) {
   const int size = static_cast<int>(state.range(1));
   const ViewpointResult fitted = DetectViewpoints(HousePlan(), MethodAt(samples, 2, false));
   GaussianProcess process(ViewpointOptions::Method().gp);
-  Eigen::VectorXd targets = Eigen::Map<const Eigen::VectorXd>(fitted.training.depths.data(),
-                                                              static_cast<Eigen::Index>(fitted.training.depths.size()));
+  Eigen::VectorXd targets = Eigen::Map<const Eigen::VectorXd>(
+      fitted.training.depths.data(), static_cast<Eigen::Index>(fitted.training.depths.size()));
   process.Fit(fitted.training.points, targets);
   const MeshGrid grid{Bounds(fitted.prepared), size, size};
   MeshValues mean;
@@ -81,8 +87,8 @@ void BM_PredictMean(benchmark::State& state) {
     benchmark::DoNotOptimize(mean.data());
   }
   state.counters["ns_per_kernel_entry"] = benchmark::Counter(
-      static_cast<double>(samples) * size * size, benchmark::Counter::kIsIterationInvariantRate |
-                                                      benchmark::Counter::kInvert);
+      static_cast<double>(samples) * size * size,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 BENCHMARK(BM_MethodPreset)->Unit(benchmark::kMillisecond);
@@ -95,4 +101,11 @@ BENCHMARK(BM_PredictMean)->Args({300, 100})->Args({1000, 500})->Unit(benchmark::
 }  // namespace
 }  // namespace sceam
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // As the Python anchor's bench does with MALLOC_MMAP_THRESHOLD_ and friends.
+  sceam::TuneAllocatorForLargeBuffers();
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,8 +1,10 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "sceam/common/allocator_tuning.hpp"
 
 int main(int argc, char** argv) {
+  sceam::TuneAllocatorForLargeBuffers();
   CLI::App app{"sceam-sim: explore floor plans and laser logs with the sceam pipeline"};
   app.require_subcommand(1);
   sceam::sim::AddViewpointsCommand(app);

@@ -107,13 +107,15 @@ void RunViewpoints(const ViewpointsArguments& arguments) {
   timings["total"] = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 
   nlohmann::json viewpoints = nlohmann::json::array();
-  for (const Point2& viewpoint : result.viewpoints) viewpoints.push_back({viewpoint.x(), viewpoint.y()});
+  for (const Point2& viewpoint : result.viewpoints)
+    viewpoints.push_back({viewpoint.x(), viewpoint.y()});
   const nlohmann::json output = {
       {"viewpoints", viewpoints},
       {"peak_values", result.peak_values},
       {"mesh", {{"width", result.mesh.grid.width}, {"height", result.mesh.grid.height}}},
       {"training_samples", result.training.points.size()},
-      {"prepared", {{"area_m2", Area(result.prepared)}, {"vertices", VertexCount(result.prepared)}}},
+      {"prepared",
+       {{"area_m2", Area(result.prepared)}, {"vertices", VertexCount(result.prepared)}}},
       {"timings_ms", timings}};
   std::cout << output.dump() << "\n";
 }
@@ -123,7 +125,9 @@ void RunViewpoints(const ViewpointsArguments& arguments) {
 void AddViewpointsCommand(CLI::App& app) {
   auto arguments = std::make_shared<ViewpointsArguments>();
   CLI::App* command = app.add_subcommand("viewpoints", "Viewpoints of a floor plan, as JSON");
-  command->add_option("--plan", arguments->plan, "Floor plan: JSON, GeoJSON, HouseExpo, map YAML, PGM/PNG")
+  command
+      ->add_option("--plan", arguments->plan,
+                   "Floor plan: JSON, GeoJSON, HouseExpo, map YAML, PGM/PNG")
       ->required();
   command->add_option("--samples", arguments->samples, "Fixed number of GP training points")
       ->check(CLI::Range(3, 20000));
@@ -142,16 +146,21 @@ void AddViewpointsCommand(CLI::App& app) {
                       "Training points and depths as {\"X\": [...], \"y\": [...]}");
   command->add_option("--resolution", arguments->resolution, "Metres per pixel of a bare image")
       ->check(CLI::PositiveNumber);
-  command->add_option("--prior-mean", arguments->prior_mean, "GP prior mean: zero or the exact depth")
+  command
+      ->add_option("--prior-mean", arguments->prior_mean, "GP prior mean: zero or the exact depth")
       ->check(CLI::IsMember({"zero", "depth"}));
-  command->add_option("--cell-size", arguments->cell_size, "Mesh cell size in metres (instead of --mesh)")
+  command
+      ->add_option("--cell-size", arguments->cell_size,
+                   "Mesh cell size in metres (instead of --mesh)")
       ->check(CLI::PositiveNumber);
   command->add_option("--min-prominence", arguments->min_prominence,
                       "Prominence rule: metres a peak must stand above its saddle");
-  command->add_option("--min-depth", arguments->min_depth, "Prominence rule: lowest peak depth in metres");
+  command->add_option("--min-depth", arguments->min_depth,
+                      "Prominence rule: lowest peak depth in metres");
   command->add_option("--noise", arguments->noise, "GP noise variance")->check(CLI::PositiveNumber);
-  command->add_option("--coverage-radius", arguments->coverage_radius,
-                      "Prominence rule: add viewpoints where nothing is seen within this many metres");
+  command->add_option(
+      "--coverage-radius", arguments->coverage_radius,
+      "Prominence rule: add viewpoints where nothing is seen within this many metres");
   command->callback([arguments] { RunViewpoints(*arguments); });
 }
 

@@ -26,8 +26,8 @@ using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<
 double SegmentDistance(const Point2& p, const Point2& a, const Point2& b) {
   const Point2 ab = b - a;
   const double length_squared = ab.squaredNorm();
-  const double t = length_squared > 0.0 ? std::clamp((p - a).dot(ab) / length_squared, 0.0, 1.0)
-                                        : 0.0;
+  const double t =
+      length_squared > 0.0 ? std::clamp((p - a).dot(ab) / length_squared, 0.0, 1.0) : 0.0;
   return (p - (a + t * ab)).norm();
 }
 
@@ -48,7 +48,8 @@ std::vector<Point2> DensifyBoundary(const MultiPolygon& polygons, double spacing
   std::vector<Point2> points;
   ForEachEdge(polygons, [&](const Point2& a, const Point2& b) {
     const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing_m)));
-    for (int i = 0; i < steps; ++i) points.push_back(a + (b - a) * (static_cast<double>(i) / steps));
+    for (int i = 0; i < steps; ++i)
+      points.push_back(a + (b - a) * (static_cast<double>(i) / steps));
   });
   return points;
 }
@@ -89,14 +90,15 @@ double BoundaryDistance::Exact(const Point2& point) const {
   std::uint32_t nearest = 0;
   double distance_squared = 0.0;
   index_->midpoint_tree.knnSearch(point.data(), 1, &nearest, &distance_squared);
-  double best = SegmentDistance(point, index_->pieces[nearest].first, index_->pieces[nearest].second);
+  double best =
+      SegmentDistance(point, index_->pieces[nearest].first, index_->pieces[nearest].second);
   const double radius = best + index_->max_half_length;
   std::vector<std::pair<std::uint32_t, double>> candidates;
   index_->midpoint_tree.radiusSearch(point.data(), radius * radius, candidates,
                                      nanoflann::SearchParams(32, 0.0, false));
   for (const auto& [piece, unused] : candidates) {
-    best = std::min(best, SegmentDistance(point, index_->pieces[piece].first,
-                                          index_->pieces[piece].second));
+    best = std::min(
+        best, SegmentDistance(point, index_->pieces[piece].first, index_->pieces[piece].second));
   }
   return best;
 }

@@ -43,9 +43,10 @@ std::vector<MeshCell> SelectPeaks(const Mesh& mesh, const MeshValues& normalized
   }
   const int size = std::max(mesh.grid.width, mesh.grid.height);
   // Python's round() (half to even), as the reference computes its spacing.
-  const int min_distance = options.min_distance_cells >= 0
-                               ? options.min_distance_cells
-                               : static_cast<int>(std::nearbyint(options.min_distance_fraction * size));
+  const int min_distance =
+      options.min_distance_cells >= 0
+          ? options.min_distance_cells
+          : static_cast<int>(std::nearbyint(options.min_distance_fraction * size));
   return PeakLocalMax(normalized, LocalMaximumOptions{.min_distance = min_distance,
                                                       .threshold_abs = options.threshold_abs,
                                                       .threshold_rel = options.threshold_rel,

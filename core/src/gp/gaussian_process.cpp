@@ -6,22 +6,6 @@
 #include "kernel_sums.hpp"
 
 namespace sceam {
-namespace {
-
-// Column j of K(X, X) below the diagonal, vectorised by Eigen over i.
-Eigen::ArrayXd KernelColumn(const GpOptions& options, const Eigen::Matrix2Xd& points,
-                            Eigen::Index j) {
-  const Eigen::ArrayXd squared = (points.row(0).array() - points(0, j)).square() +
-                                 (points.row(1).array() - points(1, j)).square();
-  if (options.kernel == KernelType::kMatern52) {
-    const Eigen::ArrayXd s = squared.sqrt() * (std::sqrt(5.0) / options.length_scale_m);
-    return options.signal_variance * (1.0 + s + s.square() / 3.0) * (-s).exp();
-  }
-  return options.signal_variance *
-         (squared * (-0.5 / (options.length_scale_m * options.length_scale_m))).exp();
-}
-
-}  // namespace
 
 double KernelValue(const GpOptions& options, double squared_distance) {
   const double r = std::sqrt(squared_distance) / options.length_scale_m;
@@ -37,33 +21,37 @@ double KernelValue(const GpOptions& options, double squared_distance) {
 }
 
 bool GaussianProcess::Fit(const std::vector<Point2>& points, const Eigen::VectorXd& targets) {
-  const Eigen::Index n = static_cast<Eigen::Index>(points.size());
-  points_.resize(2, n);
-  for (Eigen::Index i = 0; i < n; ++i) points_.col(i) = points[i];
-  Eigen::MatrixXd covariance(n, n);
-  for (Eigen::Index j = 0; j < n; ++j) {
-    covariance.col(j) = KernelColumn(options_, points_, j).matrix();
-    covariance(j, j) += options_.noise_variance;
+  const int n = static_cast<int>(points.size());
+  x_.resize(n);
+  y_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    x_[i] = points[i].x();
+    y_[i] = points[i].y();
   }
-  Eigen::LLT<Eigen::MatrixXd, Eigen::Lower> cholesky(covariance);
+  // Factorised in place: every n x n copy costs page faults as well as time.
+  cholesky_lower_.resize(n, n);
+  for (int j = 0; j < n; ++j) {
+    detail::KernelValues(options_, x_[j], y_[j], x_.data(), y_.data(), n, &cholesky_lower_(0, j));
+    cholesky_lower_(j, j) += options_.noise_variance;
+  }
+  Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> cholesky(cholesky_lower_);
   if (cholesky.info() != Eigen::Success) return false;
-  cholesky_lower_ = cholesky.matrixL();
   alpha_ = cholesky.solve(targets);
   return true;
 }
 
 double GaussianProcess::PredictMean(const Point2& point) const {
   double mean = 0.0;
-  for (Eigen::Index i = 0; i < points_.cols(); ++i) {
-    mean += alpha_[i] * KernelValue(options_, (points_.col(i) - point).squaredNorm());
+  for (std::size_t i = 0; i < x_.size(); ++i) {
+    mean += alpha_[i] * KernelValue(options_, (Point2(x_[i], y_[i]) - point).squaredNorm());
   }
   return mean;
 }
 
 double GaussianProcess::PredictVariance(const Point2& point) const {
-  Eigen::VectorXd cross(points_.cols());
-  for (Eigen::Index i = 0; i < points_.cols(); ++i) {
-    cross[i] = KernelValue(options_, (points_.col(i) - point).squaredNorm());
+  Eigen::VectorXd cross(static_cast<Eigen::Index>(x_.size()));
+  for (std::size_t i = 0; i < x_.size(); ++i) {
+    cross[i] = KernelValue(options_, (Point2(x_[i], y_[i]) - point).squaredNorm());
   }
   cholesky_lower_.triangularView<Eigen::Lower>().solveInPlace(cross);
   return KernelValue(options_, 0.0) - cross.squaredNorm();
@@ -76,36 +64,43 @@ void GaussianProcess::PredictOnGrid(const MeshGrid& grid, MeshValues& mean,
   // for maps kilometres from the origin.
   const Point2 origin = grid.box.min;
   detail::WeightedPoints weighted;
-  for (Eigen::Index i = 0; i < points_.cols(); ++i) {
-    weighted.x.push_back(static_cast<float>(points_(0, i) - origin.x()));
-    weighted.y.push_back(static_cast<float>(points_(1, i) - origin.y()));
-    weighted.weight.push_back(alpha_[i] * options_.signal_variance);
+  for (std::size_t i = 0; i < x_.size(); ++i) {
+    weighted.x.push_back(static_cast<float>(x_[i] - origin.x()));
+    weighted.y.push_back(static_cast<float>(y_[i] - origin.y()));
+    weighted.weight.push_back(alpha_[static_cast<Eigen::Index>(i)] * options_.signal_variance);
   }
   std::vector<float> cell_x(grid.width);
-  for (int col = 0; col < grid.width; ++col) cell_x[col] = static_cast<float>(grid.X(col) - origin.x());
+  for (int col = 0; col < grid.width; ++col)
+    cell_x[col] = static_cast<float>(grid.X(col) - origin.x());
   std::vector<double> sums(grid.width);
   for (int row = 0; row < grid.height; ++row) {
     detail::KernelSumsAlongRow(options_, weighted, cell_x.data(), grid.width,
                                static_cast<float>(grid.Y(row) - origin.y()), sums.data());
     for (int col = 0; col < grid.width; ++col) mean(row, col) = static_cast<float>(sums[col]);
   }
-  Eigen::ArrayXd xs(grid.width);
-  for (int col = 0; col < grid.width; ++col) xs[col] = grid.X(col);
   if (variance == nullptr) return;
+
+  // One mesh row at a time: v = L⁻¹ K(X, row), variance = k(0) − |v|² per cell.
   variance->resize(grid.height, grid.width);
-  const Eigen::Index n = points_.cols();
-  Eigen::MatrixXd cross(n, grid.width);
-  for (int r = 0; r < grid.height; ++r) {
-    const double y = grid.Y(r);
-    for (int col = 0; col < grid.width; ++col) {
-      const Point2 cell(xs[col], y);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        cross(i, col) = KernelValue(options_, (points_.col(i) - cell).squaredNorm());
-      }
+  const Eigen::Index n = static_cast<Eigen::Index>(x_.size());
+  std::vector<double> row_x(grid.width);
+  for (int col = 0; col < grid.width; ++col) row_x[col] = grid.X(col);
+  std::vector<double> row_y(grid.width);
+  Eigen::MatrixXd cross_transposed(grid.width, n);
+  const double prior = KernelValue(options_, 0.0);
+  for (int row = 0; row < grid.height; ++row) {
+    std::fill(row_y.begin(), row_y.end(), grid.Y(row));
+    for (Eigen::Index i = 0; i < n; ++i) {
+      detail::KernelValues(options_, x_[i], y_[i], row_x.data(), row_y.data(), grid.width,
+                           &cross_transposed(0, i));
     }
-    cholesky_lower_.triangularView<Eigen::Lower>().solveInPlace(cross);
-    const double prior = KernelValue(options_, 0.0);
-    variance->row(r) = (prior - cross.colwise().squaredNorm().array()).max(0.0).cast<float>();
+    // Vᵀ = K(row, X) L⁻ᵀ, solved on the right so that no transposed copy is made.
+    cholesky_lower_.triangularView<Eigen::Lower>().transpose().solveInPlace<Eigen::OnTheRight>(
+        cross_transposed);
+    variance->row(row) = (prior - cross_transposed.rowwise().squaredNorm().array())
+                             .max(0.0)
+                             .cast<float>()
+                             .transpose();
   }
 }
 

@@ -49,7 +49,8 @@ Result<Ring> ParseRing(const Json& value, const std::string& field) {
 }
 
 Result<Polygon> ParseRings(const Json& rings, const std::string& field) {
-  if (!rings.is_array() || rings.empty()) return Error(field, "expected a non-empty array of rings");
+  if (!rings.is_array() || rings.empty())
+    return Error(field, "expected a non-empty array of rings");
   Polygon polygon;
   for (std::size_t i = 0; i < rings.size(); ++i) {
     Result<Ring> ring = ParseRing(rings[i], field + "[" + std::to_string(i) + "]");
@@ -148,8 +149,9 @@ Result<FloorPlan> ParsePlanObject(const Json& plan) {
   } else if (plan.contains("type")) {
     regions = ParseGeoJsonGeometry(plan, "");
   } else {
-    return Error("", "expected \"outer\" (+\"holes\"), HouseExpo \"verts\", or a GeoJSON "
-                     "Polygon, MultiPolygon or Feature");
+    return Error("",
+                 "expected \"outer\" (+\"holes\"), HouseExpo \"verts\", or a GeoJSON "
+                 "Polygon, MultiPolygon or Feature");
   }
   if (!regions) return regions.error();
   if (std::optional<InputError> invalid = ValidatePolygons(*regions, "")) return *invalid;

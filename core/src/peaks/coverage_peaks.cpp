@@ -15,7 +15,8 @@ void MarkSeen(const MeshMask& inside, const MeshGrid& grid, const MeshCell& orig
   const double cell_width = grid.CellWidth();
   const double cell_height = grid.CellHeight();
   const double step = 0.5 * std::min(cell_width, cell_height);
-  const int rays = std::max(8, static_cast<int>(std::ceil(2.0 * std::numbers::pi * radius_m / step)));
+  const int rays =
+      std::max(8, static_cast<int>(std::ceil(2.0 * std::numbers::pi * radius_m / step)));
   const int steps = static_cast<int>(std::ceil(radius_m / step));
   const Point2 start = grid.CellCenter(origin.col, origin.row);
   seen(origin.row, origin.col) = true;

@@ -12,13 +12,18 @@ namespace {
 MeshValues MaximumFilter(const MeshValues& image, int radius) {
   const int height = static_cast<int>(image.rows());
   const int width = static_cast<int>(image.cols());
-  auto padded_max = [](float value, bool beyond_edge) { return beyond_edge ? std::max(value, 0.0f) : value; };
+  auto padded_max = [](float value, bool beyond_edge) {
+    return beyond_edge ? std::max(value, 0.0f) : value;
+  };
   MeshValues horizontal(height, width);
   for (int r = 0; r < height; ++r) {
     for (int c = 0; c < width; ++c) {
       const int first = c - radius;
       const int last = c + radius;
-      float maximum = image.row(r).segment(std::max(first, 0), std::min(last, width - 1) - std::max(first, 0) + 1).maxCoeff();
+      float maximum =
+          image.row(r)
+              .segment(std::max(first, 0), std::min(last, width - 1) - std::max(first, 0) + 1)
+              .maxCoeff();
       horizontal(r, c) = padded_max(maximum, first < 0 || last >= width);
     }
   }
@@ -27,7 +32,10 @@ MeshValues MaximumFilter(const MeshValues& image, int radius) {
     for (int r = 0; r < height; ++r) {
       const int first = r - radius;
       const int last = r + radius;
-      float maximum = horizontal.col(c).segment(std::max(first, 0), std::min(last, height - 1) - std::max(first, 0) + 1).maxCoeff();
+      float maximum =
+          horizontal.col(c)
+              .segment(std::max(first, 0), std::min(last, height - 1) - std::max(first, 0) + 1)
+              .maxCoeff();
       filtered(r, c) = padded_max(maximum, first < 0 || last >= height);
     }
   }
@@ -42,8 +50,8 @@ std::vector<MeshCell> PeakLocalMax(const MeshValues& image, const LocalMaximumOp
   const int height = static_cast<int>(image.rows());
   const int width = static_cast<int>(image.cols());
   const int distance = std::max(options.min_distance, 0);
-  const double threshold =
-      std::max(options.threshold_abs, options.threshold_rel * static_cast<double>(image.maxCoeff()));
+  const double threshold = std::max(options.threshold_abs,
+                                    options.threshold_rel * static_cast<double>(image.maxCoeff()));
 
   const MeshValues filtered = distance > 0 ? MaximumFilter(image, distance) : image;
   if ((image == filtered).all() && distance > 0) return peaks;
@@ -67,8 +75,10 @@ std::vector<MeshCell> PeakLocalMax(const MeshValues& image, const LocalMaximumOp
     const int bucket_row = peak.row / distance;
     const int bucket_col = peak.col / distance;
     bool too_close = false;
-    for (int br = std::max(bucket_row - 1, 0); br <= std::min(bucket_row + 1, bucket_rows - 1) && !too_close; ++br) {
-      for (int bc = std::max(bucket_col - 1, 0); bc <= std::min(bucket_col + 1, bucket_cols - 1) && !too_close; ++bc) {
+    for (int br = std::max(bucket_row - 1, 0);
+         br <= std::min(bucket_row + 1, bucket_rows - 1) && !too_close; ++br) {
+      for (int bc = std::max(bucket_col - 1, 0);
+           bc <= std::min(bucket_col + 1, bucket_cols - 1) && !too_close; ++bc) {
         for (int index : buckets[static_cast<std::size_t>(br) * bucket_cols + bc]) {
           const MeshCell& other = kept[index];
           if (std::max(std::abs(other.row - peak.row), std::abs(other.col - peak.col)) < distance) {
@@ -79,7 +89,8 @@ std::vector<MeshCell> PeakLocalMax(const MeshValues& image, const LocalMaximumOp
       }
     }
     if (too_close) continue;
-    buckets[static_cast<std::size_t>(bucket_row) * bucket_cols + bucket_col].push_back(static_cast<int>(kept.size()));
+    buckets[static_cast<std::size_t>(bucket_row) * bucket_cols + bucket_col].push_back(
+        static_cast<int>(kept.size()));
     kept.push_back(peak);
   }
   return kept;

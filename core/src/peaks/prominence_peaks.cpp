@@ -34,7 +34,9 @@ std::vector<ProminentPeak> ProminentPeaks(const MeshValues& heights, const MeshM
   for (int index = 0; index < height * width; ++index) {
     if (mask(index / width, index % width)) order.push_back(index);
   }
-  auto value = [&](int index) { return static_cast<double>(heights(index / width, index % width)); };
+  auto value = [&](int index) {
+    return static_cast<double>(heights(index / width, index % width));
+  };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return value(a) > value(b); });
 
   DisjointSets regions(static_cast<std::size_t>(height) * width);
@@ -59,7 +61,8 @@ std::vector<ProminentPeak> ProminentPeaks(const MeshValues& heights, const MeshM
         if ((dr == 0 && dc == 0) || r < 0 || c < 0 || r >= height || c >= width) continue;
         if (!flooded[r * width + c]) continue;
         const int root = regions.Find(r * width + c);
-        if (std::find(neighbour_roots.begin(), neighbour_roots.end(), root) == neighbour_roots.end()) {
+        if (std::find(neighbour_roots.begin(), neighbour_roots.end(), root) ==
+            neighbour_roots.end()) {
           neighbour_roots.push_back(root);
         }
       }

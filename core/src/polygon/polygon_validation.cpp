@@ -24,8 +24,8 @@ std::optional<InputError> ValidateRing(const Ring& raw_ring, const std::string& 
   std::set<std::pair<double, double>> distinct;
   for (const Point2& p : ring) distinct.emplace(p.x(), p.y());
   if (distinct.size() < 3) {
-    return InputError{field, "needs at least 3 distinct vertices, has " +
-                                 std::to_string(distinct.size())};
+    return InputError{field,
+                      "needs at least 3 distinct vertices, has " + std::to_string(distinct.size())};
   }
   const bool collinear = std::all_of(ring.begin(), ring.end(), [&](const Point2& p) {
     const Point2 a = ring[1] - ring[0];
@@ -45,8 +45,7 @@ std::optional<InputError> ValidateRing(const Ring& raw_ring, const std::string& 
 
 }  // namespace
 
-std::optional<InputError> ValidatePolygons(const MultiPolygon& polygons,
-                                           const std::string& field) {
+std::optional<InputError> ValidatePolygons(const MultiPolygon& polygons, const std::string& field) {
   if (polygons.empty()) return InputError{field, "has no polygon"};
   const std::size_t vertices = VertexCount(polygons);
   if (vertices > kMaxPlanVertices) {
@@ -59,7 +58,8 @@ std::optional<InputError> ValidatePolygons(const MultiPolygon& polygons,
         polygons.size() == 1 ? prefix : prefix + "polygons[" + std::to_string(k) + "].";
     if (auto error = ValidateRing(polygons[k].outer, part + "outer")) return error;
     for (std::size_t h = 0; h < polygons[k].holes.size(); ++h) {
-      if (auto error = ValidateRing(polygons[k].holes[h], part + "holes[" + std::to_string(h) + "]")) {
+      if (auto error =
+              ValidateRing(polygons[k].holes[h], part + "holes[" + std::to_string(h) + "]")) {
         return error;
       }
     }

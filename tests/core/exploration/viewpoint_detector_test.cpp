@@ -17,8 +17,18 @@ MultiPolygon Rectangle(double x0, double y0, double x1, double y1) {
 
 // Two 8 x 8 m rooms side by side, the wall between them 0.2 m thick with a 1 m door.
 MultiPolygon TwoRoomsWithDoor() {
-  return {Polygon{Ring{{0, 0}, {8, 0}, {8, 3.5}, {8.2, 3.5}, {8.2, 0}, {16.2, 0}, {16.2, 8},
-                       {8.2, 8}, {8.2, 4.5}, {8, 4.5}, {8, 8}, {0, 8}},
+  return {Polygon{Ring{{0, 0},
+                       {8, 0},
+                       {8, 3.5},
+                       {8.2, 3.5},
+                       {8.2, 0},
+                       {16.2, 0},
+                       {16.2, 8},
+                       {8.2, 8},
+                       {8.2, 4.5},
+                       {8, 4.5},
+                       {8, 8},
+                       {0, 8}},
                   {}}};
 }
 
@@ -66,8 +76,8 @@ TEST(ViewpointDetectorTest, LShapeHasOneViewpointPerArm) {
 }
 
 TEST(ViewpointDetectorTest, NoViewpointOnAPillar) {
-  const MultiPolygon room{Polygon{Ring{{0, 0}, {12, 0}, {12, 12}, {0, 12}},
-                                  {Ring{{5, 5}, {5, 7}, {7, 7}, {7, 5}}}}};
+  const MultiPolygon room{
+      Polygon{Ring{{0, 0}, {12, 0}, {12, 12}, {0, 12}}, {Ring{{5, 5}, {5, 7}, {7, 7}, {7, 5}}}}};
   for (const ViewpointOptions& options : BothPresets()) {
     const ViewpointResult result = DetectViewpoints(room, options);
     ASSERT_FALSE(result.viewpoints.empty());
@@ -92,7 +102,8 @@ TEST(ViewpointDetectorTest, SameSeedSameViewpoints) {
 }
 
 TEST(ViewpointDetectorTest, PlanNarrowerThanTheBufferHasNoViewpoints) {
-  const ViewpointResult result = DetectViewpoints(Rectangle(0, 0, 10, 0.4), ViewpointOptions::Defaults());
+  const ViewpointResult result =
+      DetectViewpoints(Rectangle(0, 0, 10, 0.4), ViewpointOptions::Defaults());
   EXPECT_TRUE(result.prepared.empty());
   EXPECT_TRUE(result.viewpoints.empty());
 }
@@ -120,10 +131,12 @@ TEST_P(ReferenceParityTest, SameViewpointsWithinOneMeshCell) {
       testing::ReadSharedFile("anchors/python_ref/expected/" + name + ".result.json"));
   TrainingSet training;
   for (std::size_t i = 0; i < samples["X"].size(); ++i) {
-    training.points.emplace_back(samples["X"][i][0].get<double>(), samples["X"][i][1].get<double>());
+    training.points.emplace_back(samples["X"][i][0].get<double>(),
+                                 samples["X"][i][1].get<double>());
     training.depths.push_back(samples["y"][i].get<double>());
   }
-  const ViewpointResult result = DetectViewpoints(plan->regions, ViewpointOptions::Method(), training);
+  const ViewpointResult result =
+      DetectViewpoints(plan->regions, ViewpointOptions::Method(), training);
   const double cell = std::max(result.mesh.grid.CellWidth(), result.mesh.grid.CellHeight());
   ASSERT_EQ(result.viewpoints.size(), expected["viewpoints"].size());
   for (const auto& reference : expected["viewpoints"]) {

@@ -28,7 +28,8 @@ struct DirectSolve {
   }
   Eigen::VectorXd Cross(const Point2& p) const {
     Eigen::VectorXd k(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) k[i] = KernelValue(options, (points[i] - p).squaredNorm());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      k[i] = KernelValue(options, (points[i] - p).squaredNorm());
     return k;
   }
   double Mean(const Point2& p) const { return Cross(p).dot(inverse * targets); }
@@ -91,7 +92,8 @@ INSTANTIATE_TEST_SUITE_P(Kernels, GaussianProcessTest,
 TEST(GaussianProcessKernelTest, KnownValues) {
   GpOptions matern{.kernel = KernelType::kMatern52, .length_scale_m = 2.0};
   // r = 2 m = one length scale: (1 + √5 + 5/3) e^{−√5}
-  EXPECT_NEAR(KernelValue(matern, 4.0), (1 + std::sqrt(5.0) + 5.0 / 3.0) * std::exp(-std::sqrt(5.0)), 1e-15);
+  EXPECT_NEAR(KernelValue(matern, 4.0),
+              (1 + std::sqrt(5.0) + 5.0 / 3.0) * std::exp(-std::sqrt(5.0)), 1e-15);
   EXPECT_DOUBLE_EQ(KernelValue(matern, 0.0), 1.0);
   GpOptions rbf{.kernel = KernelType::kRbf, .length_scale_m = 2.0, .signal_variance = 2.0};
   EXPECT_NEAR(KernelValue(rbf, 4.0), 2.0 * std::exp(-0.5), 1e-15);

@@ -38,8 +38,8 @@ TEST(FloorPlanJsonTest, ReadsGeoJsonPolygonMultiPolygonAndFeature) {
 }
 
 TEST(FloorPlanJsonTest, ReadsHouseExpoWithRoomBoxes) {
-  const Result<FloorPlan> plan =
-      ParseFloorPlanJson(testing::ReadSharedFile("data/houseexpo/0004d52d1aeeb8ae6de39d6bd993e992.json"));
+  const Result<FloorPlan> plan = ParseFloorPlanJson(
+      testing::ReadSharedFile("data/houseexpo/0004d52d1aeeb8ae6de39d6bd993e992.json"));
   ASSERT_TRUE(plan.ok()) << plan.error().ToString();
   ASSERT_EQ(plan->regions.size(), 1u);
   EXPECT_EQ(plan->regions[0].outer.size(), 147u);
@@ -79,8 +79,8 @@ INSTANTIATE_TEST_SUITE_P(
         // JSON has no Inf: an overflowing number is not JSON at all.
         BadPlan{R"({"outer": [[0,0],[1,0],[1e999,1]]})", "", "not valid JSON"},
         BadPlan{R"({"outer": [[0,0],[4,0],[4,4]], "holes": {}})", "holes", "array"},
-        BadPlan{R"({"outer": [[0,0],[4,0],[4,4]], "holes": [[[1,1],[2,2],[2,1],[1,2]]]})", "holes[0]",
-                "intersects itself"},
+        BadPlan{R"({"outer": [[0,0],[4,0],[4,4]], "holes": [[[1,1],[2,2],[2,1],[1,2]]]})",
+                "holes[0]", "intersects itself"},
         BadPlan{R"({"type": "Point", "coordinates": [1, 2]})", "type", "not a Polygon"},
         BadPlan{R"({"type": "Polygon"})", "coordinates", "missing"},
         BadPlan{R"({"type": "Feature"})", "geometry", "needs a geometry"},
@@ -89,12 +89,14 @@ INSTANTIATE_TEST_SUITE_P(
 
 TEST(FloorPlanJsonTest, RejectsTooManyVertices) {
   std::string ring = "[";
-  for (int i = 0; i < 100'001; ++i) ring += (i ? ",[" : "[") + std::to_string(i) + "," + std::to_string(i % 7) + "]";
+  for (int i = 0; i < 100'001; ++i)
+    ring += (i ? ",[" : "[") + std::to_string(i) + "," + std::to_string(i % 7) + "]";
   ring += "]";
   const Result<FloorPlan> plan = ParseFloorPlanJson(R"({"outer": )" + ring + "}");
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.error().field, "outer");
-  EXPECT_NE(plan.error().message.find("100001 vertices"), std::string::npos) << plan.error().message;
+  EXPECT_NE(plan.error().message.find("100001 vertices"), std::string::npos)
+      << plan.error().message;
 }
 
 }  // namespace

@@ -13,7 +13,8 @@ std::vector<MeshCell> BruteForce(const MeshValues& image, const LocalMaximumOpti
   const int h = static_cast<int>(image.rows());
   const int w = static_cast<int>(image.cols());
   const int d = options.min_distance;
-  const double threshold = std::max(options.threshold_abs, options.threshold_rel * image.maxCoeff());
+  const double threshold =
+      std::max(options.threshold_abs, options.threshold_rel * image.maxCoeff());
   std::vector<MeshCell> candidates;
   bool every_cell_is_window_max = true;
   for (int r = 0; r < h; ++r) {
@@ -39,7 +40,8 @@ std::vector<MeshCell> BruteForce(const MeshValues& image, const LocalMaximumOpti
   std::vector<MeshCell> kept;
   for (const MeshCell& p : candidates) {
     bool close = false;
-    for (const MeshCell& q : kept) close |= std::max(std::abs(p.row - q.row), std::abs(p.col - q.col)) < d;
+    for (const MeshCell& q : kept)
+      close |= std::max(std::abs(p.row - q.row), std::abs(p.col - q.col)) < d;
     if (!close) kept.push_back(p);
   }
   return kept;
@@ -60,19 +62,21 @@ TEST_P(PeakLocalMaxTest, MatchesFullScanOnSeededRandomImages) {
     std::mt19937_64 generator(seed);
     std::uniform_int_distribution<int> level(0, c.levels);
     MeshValues image(c.height, c.width);
-    for (Eigen::Index i = 0; i < image.size(); ++i) image.data()[i] = static_cast<float>(level(generator)) / c.levels;
+    for (Eigen::Index i = 0; i < image.size(); ++i)
+      image.data()[i] = static_cast<float>(level(generator)) / c.levels;
     EXPECT_EQ(PeakLocalMax(image, c.options), BruteForce(image, c.options)) << "seed " << seed;
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Settings, PeakLocalMaxTest,
-    ::testing::Values(Case{20, 20, 1000, {.min_distance = 2, .threshold_abs = 0.3}},
-                      Case{31, 17, 5, {.min_distance = 3, .threshold_abs = 0.1}},
-                      Case{25, 25, 1000, {.min_distance = 4, .threshold_rel = 0.5, .exclude_border = true}},
-                      Case{16, 40, 3, {.min_distance = 1, .threshold_abs = 0.0}},
-                      Case{12, 12, 1000, {.min_distance = 0, .threshold_abs = 0.9}},
-                      Case{50, 50, 100, {.min_distance = 10, .threshold_abs = 0.3}}));
+    ::testing::Values(
+        Case{20, 20, 1000, {.min_distance = 2, .threshold_abs = 0.3}},
+        Case{31, 17, 5, {.min_distance = 3, .threshold_abs = 0.1}},
+        Case{25, 25, 1000, {.min_distance = 4, .threshold_rel = 0.5, .exclude_border = true}},
+        Case{16, 40, 3, {.min_distance = 1, .threshold_abs = 0.0}},
+        Case{12, 12, 1000, {.min_distance = 0, .threshold_abs = 0.9}},
+        Case{50, 50, 100, {.min_distance = 10, .threshold_abs = 0.3}}));
 
 TEST(PeakLocalMaxEdgeTest, FlatImageHasNoPeaks) {
   EXPECT_TRUE(PeakLocalMax(MeshValues::Constant(10, 10, 0.5f), {.min_distance = 2}).empty());

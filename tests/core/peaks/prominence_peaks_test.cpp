@@ -19,15 +19,19 @@ std::vector<ProminentPeak> BruteForce(const MeshValues& heights, const MeshMask&
     return ha > hb || (ha == hb && a < b);
   };
   float lowest = 1e30f;
-  for (int i = 0; i < h * w; ++i) if (mask.data()[i]) lowest = std::min(lowest, heights.data()[i]);
+  for (int i = 0; i < h * w; ++i)
+    if (mask.data()[i]) lowest = std::min(lowest, heights.data()[i]);
   std::vector<std::pair<double, int>> found;
   for (int start = 0; start < h * w; ++start) {
     if (!mask.data()[start]) continue;
     bool summit = true;
-    for (int dr = -1; dr <= 1; ++dr) for (int dc = -1; dc <= 1; ++dc) {
-      const int r = start / w + dr, c = start % w + dc;
-      if ((dr || dc) && r >= 0 && c >= 0 && r < h && c < w && mask(r, c) && before(r * w + c, start)) summit = false;
-    }
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        const int r = start / w + dr, c = start % w + dc;
+        if ((dr || dc) && r >= 0 && c >= 0 && r < h && c < w && mask(r, c) &&
+            before(r * w + c, start))
+          summit = false;
+      }
     if (!summit) continue;
     // Widest-path search: best[i] = max over paths of the path's minimum height.
     std::vector<float> best(h * w, -1e30f);
@@ -40,13 +44,21 @@ std::vector<ProminentPeak> BruteForce(const MeshValues& heights, const MeshMask&
       auto [bottleneck, cell] = queue.top();
       queue.pop();
       if (bottleneck < best[cell]) continue;
-      if (before(cell, start)) { saddle = bottleneck; reached_higher = true; break; }
-      for (int dr = -1; dr <= 1; ++dr) for (int dc = -1; dc <= 1; ++dc) {
-        const int r = cell / w + dr, c = cell % w + dc;
-        if (!(dr || dc) || r < 0 || c < 0 || r >= h || c >= w || !mask(r, c)) continue;
-        const float through = std::min(bottleneck, heights(r, c));
-        if (through > best[r * w + c]) { best[r * w + c] = through; queue.push({through, r * w + c}); }
+      if (before(cell, start)) {
+        saddle = bottleneck;
+        reached_higher = true;
+        break;
       }
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int r = cell / w + dr, c = cell % w + dc;
+          if (!(dr || dc) || r < 0 || c < 0 || r >= h || c >= w || !mask(r, c)) continue;
+          const float through = std::min(bottleneck, heights(r, c));
+          if (through > best[r * w + c]) {
+            best[r * w + c] = through;
+            queue.push({through, r * w + c});
+          }
+        }
     }
     const double height = heights.data()[start];
     found.push_back({reached_higher ? height - saddle : height - lowest, start});

@@ -24,8 +24,8 @@ TEST(PolygonPreparationTest, LShapeMatchesTheReference) {
 }
 
 TEST(PolygonPreparationTest, ShrinkingGrowsHolesWithRoundCorners) {
-  const MultiPolygon room{Polygon{Ring{{0, 0}, {10, 0}, {10, 10}, {0, 10}},
-                                  {Ring{{4, 4}, {4, 6}, {6, 6}, {6, 4}}}}};
+  const MultiPolygon room{
+      Polygon{Ring{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {Ring{{4, 4}, {4, 6}, {6, 6}, {6, 4}}}}};
   const MultiPolygon buffered = Buffer(room, -0.25);
   ASSERT_EQ(buffered.size(), 1u);
   ASSERT_EQ(buffered[0].holes.size(), 1u);
@@ -48,7 +48,8 @@ TEST(PolygonPreparationTest, ZeroBufferAndToleranceKeepThePlan) {
 
 TEST(PolygonOpsTest, UnionMergesOverlapsAndKeepsHoles) {
   const MultiPolygon a{Polygon{Ring{{0, 0}, {4, 0}, {4, 4}, {0, 4}}, {}}};
-  const MultiPolygon b{Polygon{Ring{{2, 0}, {6, 0}, {6, 4}, {2, 4}}, {Ring{{4.5, 1}, {4.5, 2}, {5.5, 2}, {5.5, 1}}}}};
+  const MultiPolygon b{Polygon{Ring{{2, 0}, {6, 0}, {6, 4}, {2, 4}},
+                               {Ring{{4.5, 1}, {4.5, 2}, {5.5, 2}, {5.5, 1}}}}};
   const MultiPolygon merged = Union(a, b);
   ASSERT_EQ(merged.size(), 1u);
   EXPECT_NEAR(Area(merged), 24.0 - 1.0, 1e-9);

@@ -20,8 +20,8 @@ enum class DepthMethod {
 };
 
 struct SamplingOptions {
-  int samples = 300;             // used when samples_per_m2 is 0
-  double samples_per_m2 = 0.0;   // > 0: the count scales with the prepared area
+  int samples = 300;            // used when samples_per_m2 is 0
+  double samples_per_m2 = 0.0;  // > 0: the count scales with the prepared area
   int min_samples = 50;
   int max_samples = 2500;
   std::uint64_t seed = 0;
@@ -33,8 +33,8 @@ struct DepthOptions {
 };
 
 struct MeshOptions {
-  int size = 100;                // cells per side when cell_size_m is 0 (the method)
-  double cell_size_m = 0.0;      // > 0: square-ish cells of this size, capped by max_size
+  int size = 100;            // cells per side when cell_size_m is 0 (the method)
+  double cell_size_m = 0.0;  // > 0: square-ish cells of this size, capped by max_size
   int max_size = 1000;
   bool compute_variance = false;
 };
@@ -66,7 +66,7 @@ struct ViewpointResult {
   std::vector<double> peak_values;  // the normalised mesh value at each viewpoint
   MultiPolygon prepared;            // the plan after buffer and simplification
   TrainingSet training;
-  Mesh mesh;                        // the visibility mesh
+  Mesh mesh;  // the visibility mesh
 };
 
 // Called after each stage ("prep", "sampling", "depth", "gp_fit", "gp_predict", "peaks")

@@ -30,13 +30,14 @@ class GaussianProcess {
   // is what peak detection needs and costs O(n · cells); the variance costs O(n² · cells).
   void PredictOnGrid(const MeshGrid& grid, MeshValues& mean, MeshValues* variance) const;
 
-  int training_size() const { return static_cast<int>(points_.cols()); }
+  int training_size() const { return static_cast<int>(x_.size()); }
 
  private:
   GpOptions options_;
-  Eigen::Matrix2Xd points_;
+  std::vector<double> x_;  // training points, one array per coordinate for the SIMD loops
+  std::vector<double> y_;
   Eigen::VectorXd alpha_;
-  Eigen::MatrixXd cholesky_lower_;
+  Eigen::MatrixXd cholesky_lower_;  // L in the lower triangle; the upper is scratch
 };
 
 }  // namespace sceam
