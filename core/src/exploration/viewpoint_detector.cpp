@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sceam/depth/boundary_distance.hpp"
 #include "sceam/geometry/polygon_containment.hpp"
@@ -37,6 +38,12 @@ std::vector<MeshCell> SelectPeaks(const Mesh& mesh, const MeshValues& normalized
     for (const ProminentPeak& peak :
          ProminentPeaks(mesh.mean, mesh.inside, options.min_prominence_m, options.min_depth_m)) {
       cells.push_back(peak.cell);
+    }
+    // A plan with no spot min_depth_m deep (a cluttered arena) still has a best spot.
+    if (cells.empty()) {
+      const std::vector<ProminentPeak> summits =
+          ProminentPeaks(mesh.mean, mesh.inside, 0.0, -std::numeric_limits<double>::infinity());
+      if (!summits.empty()) cells.push_back(summits.front().cell);
     }
     return AddCoveragePeaks(mesh.mean, mesh.inside, mesh.grid, std::move(cells),
                             options.coverage_radius_m, options.min_depth_m);

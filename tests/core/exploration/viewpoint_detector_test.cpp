@@ -108,6 +108,14 @@ TEST(ViewpointDetectorTest, PlanNarrowerThanTheBufferHasNoViewpoints) {
   EXPECT_TRUE(result.viewpoints.empty());
 }
 
+TEST(ViewpointDetectorTest, ShallowPlanStillHasItsDeepestSpot) {
+  // 1.4 m wide less a 0.25 m buffer on each side is 0.9 m: nowhere 0.5 m deep.
+  const ViewpointResult result =
+      DetectViewpoints(Rectangle(0, 0, 6, 1.4), ViewpointOptions::Defaults());
+  ASSERT_EQ(result.viewpoints.size(), 1u);
+  EXPECT_NEAR(result.viewpoints[0].y(), 0.7, 0.15);
+}
+
 TEST(ViewpointDetectorTest, VarianceIsComputedOnlyWhenAsked) {
   ViewpointOptions options = ViewpointOptions::Method();
   EXPECT_EQ(DetectViewpoints(Rectangle(0, 0, 6, 6), options).mesh.variance.size(), 0);
