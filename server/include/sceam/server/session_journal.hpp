@@ -1,0 +1,62 @@
+#pragma once
+
+// Durable storage of sessions: SQLite in WAL mode, one row per session (its complete
+// config) and one row per accepted mutation (a floor plan, a scan) in arrival order.
+// A restart rebuilds every session by replaying its entries through the same code that
+// applied them, which is deterministic. Append returns only after the transaction is
+// committed: with Sync::kFull (fsync per commit) it survives a crash of the machine, with
+// Sync::kNormal (WAL fsynced at checkpoints) a crash of the process, kill -9 included.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "sceam/server/sqlite_connection.hpp"
+
+namespace sceam::server {
+
+struct SessionRecord {
+  std::string id;
+  std::string name;
+  std::string created_at;  // RFC 3339, UTC
+  std::string config;      // JSON text of the complete SessionConfig
+};
+
+struct JournalEntry {
+  enum class Kind { kFloorPlan, kScan };
+
+  Kind kind = Kind::kScan;
+  std::optional<std::uint64_t> seq;   // scans only
+  std::vector<std::uint8_t> payload;  // MessagePack of the canonical JSON input
+  std::vector<std::uint8_t> outcome;  // MessagePack of what applying it produced
+};
+
+class SessionJournal {
+ public:
+  static constexpr int kSchemaVersion = 1;
+  enum class Sync { kFull, kNormal };
+
+  // Opens or creates `file`, refusing a database written by a newer schema.
+  SessionJournal(const std::filesystem::path& file, Sync sync);
+
+  void CreateSession(const SessionRecord& record);
+  void DeleteSession(const std::string& id);
+  // All entries in one transaction.
+  void Append(const std::string& session_id, std::span<const JournalEntry> entries);
+
+  std::vector<SessionRecord> Sessions();
+  void ForEachEntry(const std::string& session_id,
+                    const std::function<void(const JournalEntry&)>& visit);
+
+ private:
+  std::mutex mutex_;
+  SqliteConnection connection_;
+  SqliteStatement insert_entry_;
+};
+
+}  // namespace sceam::server

@@ -1,0 +1,184 @@
+#include "sceam/server/session.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <utility>
+
+#include "sceam/server/api_error.hpp"
+#include "sceam/server/geometry_codec.hpp"
+
+namespace sceam::server {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::vector<std::uint8_t> Pack(const nlohmann::json& json) {
+  return nlohmann::json::to_msgpack(json);
+}
+
+nlohmann::json EncodeOutcome(const ScanOutcome& outcome) {
+  return {{"pose", EncodePose(outcome.pose)},
+          {"status", ToString(outcome.status)},
+          {"revision", outcome.revision}};
+}
+
+}  // namespace
+
+const char* ToString(MapSource source) {
+  switch (source) {
+    case MapSource::kNone:
+      return "none";
+    case MapSource::kFloorPlan:
+      return "floor_plan";
+    case MapSource::kScans:
+      return "scans";
+  }
+  return "none";
+}
+
+Session::Session(SessionInfo info, SessionConfig config, SessionJournal& journal, Metrics& metrics)
+    : info_(std::move(info)),
+      config_(std::move(config)),
+      journal_(journal),
+      metrics_(metrics),
+      mapper_(std::make_unique<Mapper>(config_.mapping)) {}
+
+void Session::ResetLocked() {
+  mapper_ = std::make_unique<Mapper>(config_.mapping);
+  scans_.clear();
+  floor_plan_.reset();
+  floor_plans_ = 0;
+  scan_polygons_.reset();
+}
+
+void Session::Close() {
+  std::lock_guard lock(mutex_);
+  closed_ = true;
+}
+
+void Session::RequireOpenLocked() const {
+  if (closed_) throw ApiError::NotFound("session '" + info_.id + "' was deleted");
+}
+
+void Session::ApplyFloorPlanLocked(MultiPolygon regions) {
+  floor_plan_ = std::make_shared<const MultiPolygon>(std::move(regions));
+  ++floor_plans_;
+}
+
+Result<ScanOutcome> Session::ApplyScanLocked(const OdometryScan& input) {
+  const auto start = Clock::now();
+  const std::uint64_t floor_plans = floor_plans_;
+  Result<ScanOutcome> outcome = mapper_->AddScan(input);
+  if (outcome) {
+    outcome->revision += floor_plans;
+    scans_.push_back({input.scan.seq, outcome->revision});
+  }
+  metrics_.ObserveStage("scan_mapping", SecondsSince(start));
+  return outcome;
+}
+
+std::size_t Session::Replay() {
+  std::lock_guard lock(mutex_);
+  return ReplayLocked();
+}
+
+std::size_t Session::ReplayLocked() {
+  ResetLocked();
+  std::size_t mismatches = 0;
+  journal_.ForEachEntry(info_.id, [&](const JournalEntry& entry) {
+    const nlohmann::json payload = nlohmann::json::from_msgpack(entry.payload);
+    if (entry.kind == JournalEntry::Kind::kFloorPlan) {
+      ApplyFloorPlanLocked(DecodeMultiPolygon(payload.at("geometry")));
+      return;
+    }
+    const ScanRequest request = DecodeScan(JsonReader(payload, "journal"), config_.mapping.limits);
+    const Result<ScanOutcome> outcome = ApplyScanLocked(request.input);
+    if (!outcome || EncodeOutcome(*outcome) != nlohmann::json::from_msgpack(entry.outcome)) {
+      ++mismatches;
+    }
+  });
+  metrics_.AddReplayMismatches(mismatches);
+  return mismatches;
+}
+
+FloorPlanResult Session::PutFloorPlan(FloorPlanUpload upload) {
+  std::lock_guard lock(mutex_);
+  RequireOpenLocked();
+  JournalEntry entry;
+  entry.kind = JournalEntry::Kind::kFloorPlan;
+  entry.payload =
+      Pack({{"format", upload.format}, {"geometry", EncodeMultiPolygon(upload.regions)}});
+  entry.outcome = Pack({{"revision", RevisionLocked() + 1}});
+  const auto start = Clock::now();
+  journal_.Append(info_.id, {&entry, 1});
+  metrics_.ObserveStage("journal_commit", SecondsSince(start));
+  FloorPlanResult result{RevisionLocked() + 1,        upload.format,        upload.regions.size(),
+                         VertexCount(upload.regions), Area(upload.regions), Bounds(upload.regions)};
+  ApplyFloorPlanLocked(std::move(upload.regions));
+  return result;
+}
+
+std::vector<bool> Session::PlanBatchLocked(std::vector<ScanRequest>& scans,
+                                           std::vector<ScanAck>& acks) const {
+  std::vector<bool> is_new(scans.size(), false);
+  std::optional<std::uint64_t> last =
+      scans_.empty() ? std::nullopt : std::optional(scans_.back().seq);
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    LaserScan& scan = scans[i].input.scan;
+    if (!scans[i].has_seq) scan.seq = last ? *last + 1 : 0;
+    if (!last || scan.seq > *last) {
+      is_new[i] = true;
+      last = scan.seq;
+      continue;
+    }
+    const auto it =
+        std::lower_bound(scans_.begin(), scans_.end(), scan.seq,
+                         [](const ScanRecord& r, std::uint64_t seq) { return r.seq < seq; });
+    if (it == scans_.end() || it->seq != scan.seq) {
+      throw ApiError::Conflict("seq-backwards",
+                               std::to_string(scan.seq) + " is not above the last seq (" +
+                                   std::to_string(*last) + ") and was never applied",
+                               scans[i].path.empty() ? "seq" : scans[i].path + ".seq");
+    }
+    const TrajectoryPose& pose = mapper_->trajectory().poses()[it - scans_.begin()];
+    acks[i] = {scan.seq, pose.pose, pose.status, it->revision, true};
+  }
+  return is_new;
+}
+
+ScanBatchResult Session::AddScans(std::vector<ScanRequest> scans) {
+  std::lock_guard lock(mutex_);
+  RequireOpenLocked();
+  std::vector<ScanAck> acks(scans.size());
+  const std::vector<bool> is_new = PlanBatchLocked(scans, acks);
+  std::vector<JournalEntry> entries;
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    if (!is_new[i]) continue;
+    const Result<ScanOutcome> outcome = ApplyScanLocked(scans[i].input);
+    if (!outcome) {
+      if (!entries.empty()) ReplayLocked();  // undo the batch's earlier scans
+      throw ApiError::FromInputError(outcome.error(), scans[i].path);
+    }
+    acks[i] = {scans[i].input.scan.seq, outcome->pose, outcome->status, outcome->revision, false};
+    entries.push_back({JournalEntry::Kind::kScan, scans[i].input.scan.seq,
+                       Pack(EncodeScan(scans[i].input)), Pack(EncodeOutcome(*outcome))});
+  }
+  if (!entries.empty()) {
+    const auto start = Clock::now();
+    try {
+      journal_.Append(info_.id, entries);
+    } catch (const std::exception& error) {
+      ReplayLocked();
+      throw ApiError::Unavailable(std::string("the scans could not be stored: ") + error.what());
+    }
+    metrics_.ObserveStage("journal_commit", SecondsSince(start));
+    metrics_.AddScansIngested(entries.size());
+  }
+  return {std::move(acks), entries.size(), RevisionLocked()};
+}
+
+}  // namespace sceam::server
