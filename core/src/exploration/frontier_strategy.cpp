@@ -1,0 +1,44 @@
+#include "sceam/exploration/frontier_strategy.hpp"
+
+#include "sceam/exploration/goal_sequencer.hpp"
+#include "sceam/frontier/wavefront_frontier_detector.hpp"
+
+namespace sceam {
+
+FrontierStrategyOptions FrontierStrategyOptions::Hybrid(double alpha) {
+  FrontierStrategyOptions options;
+  options.potential_scale = alpha;
+  options.gain_scale = 1.0 - alpha;
+  return options;
+}
+
+Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyState& state,
+                              const StageCallback& on_stage_done) const {
+  Plan plan;
+  WavefrontFrontierDetector detector(frontier_.detection);
+  const std::vector<Frontier> frontiers = detector.Detect(view.grid, robot.Translation());
+  std::vector<GoalCandidate> candidates;
+  for (const Frontier& frontier : frontiers) {
+    const GridCoord cell =
+        frontier_.goal_cell == FrontierGoalCell::kClosest ? frontier.closest : frontier.middle;
+    const Point2 position = view.grid.CellCenter(cell);
+    candidates.push_back({position, 0.0, frontier.size_m});
+    plan.candidates.push_back(position);
+  }
+  plan.remaining = plan.candidates;
+  if (on_stage_done) on_stage_done("frontiers");
+  if (candidates.empty()) {
+    plan.status = PlanStatus::kExplored;
+    plan.done = true;
+    plan.reason = "no frontier reachable from the robot is left";
+    state.AssignIds(plan.goals, goals_.id_match_radius_m);
+    return plan;
+  }
+  const GoalOrdering ordering{.kind = GoalOrdering::Kind::kLowestCost,
+                              .distance_weight = frontier_.potential_scale,
+                              .gain_weight = frontier_.gain_scale};
+  SequenceGoals(candidates, ordering, view.grid, robot, goals_, state, plan, on_stage_done);
+  return plan;
+}
+
+}  // namespace sceam

@@ -1,0 +1,162 @@
+#include "sceam/exploration/goal_sequencer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <optional>
+#include <unordered_map>
+
+#include "sceam/geometry/polygon_containment.hpp"
+#include "sceam/planning/geodesic_distances.hpp"
+#include "sceam/planning/grid_search.hpp"
+#include "sceam/planning/traversability_grid.hpp"
+
+namespace sceam {
+namespace {
+
+void Notify(const StageCallback& on_stage_done, std::string_view stage) {
+  if (on_stage_done) on_stage_done(stage);
+}
+
+struct Resolved {
+  PlannedGoal goal;
+  int cell = 0;
+  double gain = 0.0;
+};
+
+// Region, blacklist, snapping, duplicates and reachability, in that order; the kept goals
+// carry their path length from the robot.
+std::vector<Resolved> Resolve(std::span<const GoalCandidate> candidates,
+                              const TraversabilityGrid& grid, GridSearch& search, int robot_cell,
+                              const GoalPlanningOptions& options, const StrategyState& state,
+                              std::vector<DroppedGoal>& dropped) {
+  std::optional<PolygonContainment> region;
+  if (options.region) region.emplace(*options.region);
+  std::vector<Resolved> snapped;
+  std::unordered_map<int, std::size_t> by_cell;
+  for (const GoalCandidate& candidate : candidates) {
+    auto drop = [&](GoalDropReason reason) { dropped.push_back({candidate.position, reason}); };
+    if (region && !region->Contains(candidate.position)) {
+      drop(GoalDropReason::kOutsideRegion);
+      continue;
+    }
+    if (state.IsBlacklisted(candidate.position, options.blacklist_radius_m)) {
+      drop(GoalDropReason::kBlacklisted);
+      continue;
+    }
+    const std::optional<int> cell =
+        grid.NearestTraversable(candidate.position, options.paths.goal_snap_radius_m);
+    if (!cell) {
+      drop(GoalDropReason::kNoTraversableCell);
+      continue;
+    }
+    Resolved resolved{PlannedGoal{.position = grid.CellCenter(*cell),
+                                  .requested = candidate.position,
+                                  .score = candidate.score},
+                      *cell, candidate.gain};
+    const auto [it, inserted] = by_cell.try_emplace(*cell, snapped.size());
+    if (inserted) {
+      snapped.push_back(resolved);
+    } else if (candidate.score > snapped[it->second].goal.score) {
+      dropped.push_back({snapped[it->second].goal.requested, GoalDropReason::kDuplicate});
+      snapped[it->second] = resolved;
+    } else {
+      drop(GoalDropReason::kDuplicate);
+    }
+  }
+  std::vector<int> cells;
+  for (const Resolved& resolved : snapped) cells.push_back(resolved.cell);
+  if (!cells.empty()) search.Dijkstra(robot_cell, cells);
+  std::vector<Resolved> reachable;
+  for (Resolved& resolved : snapped) {
+    resolved.goal.distance_m = search.Distance(resolved.cell);
+    if (std::isfinite(resolved.goal.distance_m)) {
+      reachable.push_back(resolved);
+    } else {
+      dropped.push_back({resolved.goal.requested, GoalDropReason::kUnreachable});
+    }
+  }
+  return reachable;
+}
+
+void OrderByOpenPath(std::vector<Resolved>& goals, GridSearch& search,
+                     const GoalOrderOptions& options, Plan& plan,
+                     const StageCallback& on_stage_done) {
+  std::vector<int> cells;
+  for (const Resolved& goal : goals) cells.push_back(goal.cell);
+  // Node 0 is the robot, whose row the reachability search already found.
+  const Eigen::MatrixXd between = GeodesicDistances(search, cells);
+  const auto n = static_cast<Eigen::Index>(goals.size());
+  Eigen::MatrixXd distances(n + 1, n + 1);
+  distances(0, 0) = 0.0;
+  distances.bottomRightCorner(n, n) = between;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    distances(0, i + 1) = distances(i + 1, 0) = goals[static_cast<std::size_t>(i)].goal.distance_m;
+  }
+  Notify(on_stage_done, "geodesics");
+  const OrderResult order = SolveOpenPath(distances, options);
+  std::vector<Resolved> ordered;
+  for (int node : order.path.order) ordered.push_back(goals[static_cast<std::size_t>(node - 1)]);
+  goals = std::move(ordered);
+  plan.order_method = order.method;
+  plan.order_proven_optimal = order.proven_optimal;
+  plan.order_iterations = order.iterations;
+  plan.order_length_m = order.path.length;
+}
+
+void OrderByCost(std::vector<Resolved>& goals, const GoalOrdering& ordering) {
+  for (Resolved& goal : goals) {
+    goal.goal.score =
+        -(ordering.distance_weight * goal.goal.distance_m - ordering.gain_weight * goal.gain);
+  }
+  std::stable_sort(goals.begin(), goals.end(), [](const Resolved& a, const Resolved& b) {
+    return a.goal.score > b.goal.score;
+  });
+}
+
+}  // namespace
+
+void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering& ordering,
+                   const PlanningGrid& grid, const Pose2& robot, const GoalPlanningOptions& options,
+                   StrategyState& state, Plan& plan, const StageCallback& on_stage_done) {
+  const TraversabilityGrid traversability(grid, options.paths);
+  GridSearch search(traversability);
+  Notify(on_stage_done, "planning_grid");
+  const std::optional<int> robot_cell =
+      traversability.NearestTraversable(robot.Translation(), options.paths.goal_snap_radius_m);
+  if (!robot_cell) {
+    plan.status = PlanStatus::kRobotBlocked;
+    plan.done = false;
+    plan.reason = "the robot is not on traversable space of the planning grid";
+    return;
+  }
+  std::vector<Resolved> goals =
+      Resolve(candidates, traversability, search, *robot_cell, options, state, plan.dropped);
+  Notify(on_stage_done, "reachability");
+  if (goals.empty()) {
+    plan.status = PlanStatus::kNoReachableGoal;
+    plan.done = true;
+    plan.reason = std::to_string(candidates.size()) + " goal(s) left, none reachable";
+    state.AssignIds(plan.goals, options.id_match_radius_m);
+    return;
+  }
+  if (ordering.kind == GoalOrdering::Kind::kShortestOpenPath) {
+    OrderByOpenPath(goals, search, options.order, plan, on_stage_done);
+  } else {
+    OrderByCost(goals, ordering);
+  }
+  Notify(on_stage_done, "order");
+
+  for (const Resolved& goal : goals) plan.goals.push_back(goal.goal);
+  if (const std::optional<GridPath> path = search.AStar(*robot_cell, goals.front().cell)) {
+    plan.path = PathPolyline(traversability, *path);
+    plan.path_length_m = path->length_m;
+  }
+  Notify(on_stage_done, "path");
+  state.AssignIds(plan.goals, options.id_match_radius_m);
+  plan.status = PlanStatus::kGoalsAhead;
+  plan.done = false;
+  plan.reason = std::to_string(plan.goals.size()) + " goal(s) ahead";
+}
+
+}  // namespace sceam

@@ -1,0 +1,81 @@
+#include "sceam/exploration/frontier_strategy.hpp"
+
+#include <gtest/gtest.h>
+
+#include "decision_fixtures.hpp"
+
+namespace sceam {
+namespace {
+
+class FrontierStrategyTest : public ::testing::Test {
+ protected:
+  // A 10 m x 4 m hall known up to x = 7 m (a 4 m frontier there) with an unseen 0.6 m
+  // crate near the robot's corner (a 2.4 m frontier around it, 1 m from the robot).
+  FrontierStrategyTest()
+      : plan_(testing::Box(0, 0, 10, 4)), grid_(RasterizeFloorPlan(plan_, 0.05)) {
+    FillOutside(grid_, testing::Box(-1, -1, 7, 5), kUnknownCell);
+    for (int y = grid_.CellAt({0, 3.0}).y; y < grid_.CellAt({0, 3.6}).y; ++y) {
+      for (int x = grid_.CellAt({1.0, 0}).x; x < grid_.CellAt({1.6, 0}).x; ++x) {
+        grid_.values[grid_.Index({x, y})] = kUnknownCell;
+      }
+    }
+  }
+
+  Plan Decide(const FrontierStrategyOptions& options, const Pose2& robot = Pose2{2, 2, 0}) {
+    return FrontierStrategy(options, GoalPlanningOptions{})
+        .Decide(MapView{plan_, grid_, {}}, robot, state_);
+  }
+
+  static bool NearCrate(const Point2& p) { return p.x() < 2.0 && p.y() > 2.5; }
+
+  MultiPolygon plan_;
+  PlanningGrid grid_;
+  StrategyState state_;
+};
+
+TEST_F(FrontierStrategyTest, NearestFrontierGoesToTheCrateFirst) {
+  const Plan plan = Decide(FrontierStrategyOptions::NearestFrontier());
+  ASSERT_EQ(plan.goals.size(), 2u);
+  EXPECT_TRUE(NearCrate(plan.goals[0].position)) << plan.goals[0].position.transpose();
+  EXPECT_GT(plan.goals[1].position.x(), 6.0);
+  EXPECT_FALSE(plan.done);
+  EXPECT_FALSE(plan.path.empty());
+  // score = -(1 · path length - 0 · size)
+  EXPECT_NEAR(plan.goals[0].score, -plan.goals[0].distance_m, 1e-12);
+  EXPECT_FALSE(plan.visibility_mesh.has_value());
+}
+
+TEST_F(FrontierStrategyTest, InformationGreedyGoesToTheWidestFrontier) {
+  const Plan plan = Decide(FrontierStrategyOptions::InformationGreedy());
+  ASSERT_EQ(plan.goals.size(), 2u);
+  EXPECT_GT(plan.goals[0].position.x(), 6.0);
+  EXPECT_GT(plan.goals[0].score, plan.goals[1].score);
+}
+
+TEST_F(FrontierStrategyTest, MiddleCellLiesHalfWayAlongTheFrontier) {
+  FrontierStrategyOptions options = FrontierStrategyOptions::InformationGreedy();
+  options.goal_cell = FrontierGoalCell::kMiddle;
+  const Plan plan = Decide(options);
+  ASSERT_FALSE(plan.goals.empty());
+  EXPECT_NEAR(plan.goals[0].requested.y(), 2.0, 0.15);
+}
+
+TEST_F(FrontierStrategyTest, FailedFrontierIsSkipped) {
+  const Plan first = Decide(FrontierStrategyOptions::NearestFrontier());
+  ASSERT_TRUE(state_.ReportFailed(first.goals[0].id));
+  const Plan second = Decide(FrontierStrategyOptions::NearestFrontier());
+  ASSERT_EQ(second.goals.size(), 1u);
+  EXPECT_GT(second.goals[0].position.x(), 6.0);
+  EXPECT_EQ(second.goals[0].id, first.goals[1].id);
+}
+
+TEST_F(FrontierStrategyTest, DoneWhenTheMapIsComplete) {
+  grid_ = RasterizeFloorPlan(plan_, 0.05);
+  const Plan plan = Decide(FrontierStrategyOptions::NearestFrontier());
+  EXPECT_TRUE(plan.done);
+  EXPECT_EQ(plan.status, PlanStatus::kExplored);
+  EXPECT_TRUE(plan.candidates.empty());
+}
+
+}  // namespace
+}  // namespace sceam

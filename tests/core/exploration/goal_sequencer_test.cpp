@@ -1,0 +1,131 @@
+#include "sceam/exploration/goal_sequencer.hpp"
+
+#include <gtest/gtest.h>
+
+#include "decision_fixtures.hpp"
+
+namespace sceam {
+namespace {
+
+class GoalSequencerTest : public ::testing::Test {
+ protected:
+  // A 10 m x 6 m hall with a closed 2 m x 2 m store room in its corner (x, y in [8, 10] x
+  // [4, 6], walls 0.2 m).
+  GoalSequencerTest() : grid_(RasterizeFloorPlan(testing::Box(0, 0, 10, 6), 0.05)) {
+    for (int y = 0; y < grid_.height; ++y) {
+      for (int x = 0; x < grid_.width; ++x) {
+        const Point2 c = grid_.CellCenter({x, y});
+        const bool wall = c.x() > 7.8 && c.y() > 3.8 && (c.x() < 8.0 || c.y() < 4.0);
+        if (wall) grid_.values[grid_.Index({x, y})] = kOccupiedCell;
+      }
+    }
+  }
+
+  Plan Sequence(const std::vector<GoalCandidate>& candidates, const Pose2& robot = Pose2{1, 1, 0},
+                const GoalOrdering& ordering = {}) {
+    Plan plan;
+    SequenceGoals(candidates, ordering, grid_, robot, options_, state_, plan);
+    return plan;
+  }
+
+  PlanningGrid grid_;
+  GoalPlanningOptions options_;
+  StrategyState state_;
+};
+
+TEST_F(GoalSequencerTest, GoalsInAWallsInflationMoveToTheNearestFreeCell) {
+  const Plan plan = Sequence({{{5.0, 5.95}, 1.0, 0.0}});  // 5 cm from the top wall
+  ASSERT_EQ(plan.goals.size(), 1u);
+  EXPECT_EQ(plan.goals[0].requested, Point2(5.0, 5.95));
+  EXPECT_LE(plan.goals[0].position.y(), 6.0 - 0.25 + 1e-9);  // clear of the wall by the radius
+  EXPECT_LT((plan.goals[0].position - plan.goals[0].requested).norm(), 0.5);
+}
+
+TEST_F(GoalSequencerTest, EveryDroppedGoalSaysWhy) {
+  options_.region = testing::Box(-1, -1, 9.5, 7);
+  options_.paths.goal_snap_radius_m = 0.3;
+  state_.ReportFailed(Point2(3, 3));
+  const Plan plan = Sequence({
+      {{9.8, 1.0}, 1.0, 0.0},    // outside the region
+      {{3.2, 3.0}, 1.0, 0.0},    // near the failed goal
+      {{5.0, 6.3}, 1.0, 0.0},    // deep in the outer wall
+      {{9.0, 5.0}, 1.0, 0.0},    // in the closed store room
+      {{6.04, 2.04}, 1.0, 0.0},  // a good goal
+      {{6.06, 2.06}, 0.5, 0.0},  // the same cell, lower score
+  });
+  ASSERT_EQ(plan.goals.size(), 1u);
+  EXPECT_EQ(plan.goals[0].requested, Point2(6.04, 2.04));
+  std::vector<GoalDropReason> reasons;
+  for (const DroppedGoal& dropped : plan.dropped) reasons.push_back(dropped.reason);
+  EXPECT_EQ(reasons, (std::vector<GoalDropReason>{
+                         GoalDropReason::kOutsideRegion, GoalDropReason::kBlacklisted,
+                         GoalDropReason::kNoTraversableCell, GoalDropReason::kDuplicate,
+                         GoalDropReason::kUnreachable}));
+}
+
+TEST_F(GoalSequencerTest, RobotOffTheFreeSpaceIsReportedNotDone) {
+  const Plan plan = Sequence({{{5, 3}, 1.0, 0.0}}, Pose2{-5, -5, 0});
+  EXPECT_EQ(plan.status, PlanStatus::kRobotBlocked);
+  EXPECT_FALSE(plan.done);
+  EXPECT_TRUE(plan.goals.empty());
+}
+
+TEST_F(GoalSequencerTest, OpenPathFromTheRobotAlongAHall) {
+  const Plan plan = Sequence({{{7, 1}, 0, 0}, {{3, 1}, 0, 0}, {{5, 1}, 0, 0}, {{2, 1}, 0, 0}});
+  ASSERT_EQ(plan.goals.size(), 4u);
+  for (std::size_t i = 0; i + 1 < plan.goals.size(); ++i) {
+    EXPECT_LT(plan.goals[i].position.x(), plan.goals[i + 1].position.x());
+  }
+  EXPECT_TRUE(plan.order_proven_optimal);
+  EXPECT_NEAR(plan.order_length_m, 6.0, 0.15);
+}
+
+TEST_F(GoalSequencerTest, ManyGoalsUseTheAntColonyDeterministically) {
+  std::vector<GoalCandidate> candidates;
+  for (int i = 0; i < 16; ++i)
+    candidates.push_back({{0.7 + 0.55 * i, 0.7 + 4.0 * ((i * 7) % 5) / 5.0}, 0, 0});
+  const Plan first = Sequence(candidates);
+  StrategyState other_state;
+  Plan second;
+  SequenceGoals(candidates, GoalOrdering{}, grid_, Pose2{1, 1, 0}, options_, other_state, second);
+  ASSERT_EQ(first.goals.size(), 16u);
+  EXPECT_EQ(first.order_method, OrderMethod::kAntColony);
+  EXPECT_FALSE(first.order_proven_optimal);
+  ASSERT_EQ(second.goals.size(), 16u);
+  for (std::size_t i = 0; i < 16; ++i) EXPECT_EQ(first.goals[i].position, second.goals[i].position);
+  EXPECT_EQ(first.order_length_m, second.order_length_m);
+}
+
+TEST_F(GoalSequencerTest, LowestCostOrdering) {
+  const GoalOrdering ordering{
+      .kind = GoalOrdering::Kind::kLowestCost, .distance_weight = 1.0, .gain_weight = 1.0};
+  // cost = path length - gain: (2, 1) costs 1 - 0 = 1, (5, 1) costs 4 - 3.5 = 0.5.
+  const Plan plan = Sequence({{{2, 1}, 0, 0.0}, {{5, 1}, 0, 3.5}}, Pose2{1, 1, 0}, ordering);
+  ASSERT_EQ(plan.goals.size(), 2u);
+  EXPECT_GT(plan.goals[0].position.x(), 4.0);
+  EXPECT_NEAR(plan.goals[0].score, -(plan.goals[0].distance_m - 3.5), 1e-12);
+}
+
+TEST(StrategyStateTest, IdsFollowGoalsThatMoveALittle) {
+  StrategyState state;
+  std::vector<PlannedGoal> goals(2);
+  goals[0].position = {0, 0};
+  goals[1].position = {5, 0};
+  state.AssignIds(goals, 0.5);
+  EXPECT_EQ(goals[0].id, 1u);
+  EXPECT_EQ(goals[1].id, 2u);
+  std::vector<PlannedGoal> next(3);
+  next[0].position = {5.2, 0};  // goal 2, moved
+  next[1].position = {9, 9};    // new
+  next[2].position = {0.3, 0};  // goal 1, moved
+  state.AssignIds(next, 0.5);
+  EXPECT_EQ(next[0].id, 2u);
+  EXPECT_EQ(next[1].id, 3u);
+  EXPECT_EQ(next[2].id, 1u);
+  EXPECT_TRUE(state.ReportFailed(3));
+  EXPECT_FALSE(state.ReportFailed(42));
+  EXPECT_TRUE(state.IsBlacklisted({9.1, 9}, 0.5));
+}
+
+}  // namespace
+}  // namespace sceam
