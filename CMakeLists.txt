@@ -27,15 +27,29 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # Where the shared test data lives (../shared beside the checkout, in CI too).
 set(SCEAM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared data and anchors")
 
+# Before any find_package: some package configs leave BUILD_TESTING set to OFF.
+include(CTest)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(CGAL REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(ZLIB REQUIRED)
+# Debian's libcpp-httplib-dev (0.11, a compiled library) ships only a pkg-config file.
+find_package(httplib CONFIG QUIET)
+if(NOT httplib_FOUND)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+  add_library(httplib::httplib ALIAS PkgConfig::HTTPLIB)
+endif()
 
 add_subdirectory(core)
+add_subdirectory(server)
 add_subdirectory(sim)
 
-include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()

@@ -14,6 +14,7 @@ esac
 
 runtime_packages=(
   ca-certificates
+  curl
   libgomp1
   libpng16-16
   libsqlite3-0
@@ -26,6 +27,7 @@ runtime_packages=(
   libpcl-common1.13
   libpcl-registration1.13
   libpcl-kdtree1.13
+  libpcl-octree1.13
   libpcl-search1.13
   libflann1.9
 )
@@ -59,6 +61,8 @@ build_packages=(
   python3-numpy
   python3-scipy
   python3-pil
+  python3-jsonschema
+  python3-yaml
 )
 
 if [[ $mode == runtime ]]; then

@@ -1,4 +1,28 @@
 add_executable(sceam-sim
   main.cpp
+  plan_files.cpp
+  viewpoints_command.cpp
+  replay_command.cpp
+  run_command.cpp
+  bench_command.cpp
+  make_house_command.cpp
+  experiment_inputs.cpp
+  sim_arguments.cpp
 )
 target_link_libraries(sceam-sim PRIVATE sceam::core nlohmann_json::nlohmann_json CLI11::CLI11)
+
+# The experiment machinery of run and bench (no command line, no plan files), linked by
+# sceam-sim and by tests/sim.
+add_library(sceam_sim_experiments STATIC
+  bench_runner.cpp
+  bench_summary.cpp
+  experiment.cpp
+  house_json.cpp
+  metrics_json.cpp
+  progress_bar.cpp
+  run_outputs.cpp
+  timed_exploration_service.cpp
+)
+target_include_directories(sceam_sim_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sceam_sim_experiments PUBLIC sceam::core nlohmann_json::nlohmann_json)
+target_link_libraries(sceam-sim PRIVATE sceam_sim_experiments)

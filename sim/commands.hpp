@@ -9,5 +9,8 @@ namespace sceam::sim {
 // stderr when its input is bad.
 void AddViewpointsCommand(CLI::App& app);
 void AddReplayCommand(CLI::App& app);
+void AddRunCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);
+void AddMakeHouseCommand(CLI::App& app);
 
 }  // namespace sceam::sim

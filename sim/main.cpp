@@ -9,6 +9,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   sceam::sim::AddViewpointsCommand(app);
   sceam::sim::AddReplayCommand(app);
+  sceam::sim::AddRunCommand(app);
+  sceam::sim::AddBenchCommand(app);
+  sceam::sim::AddMakeHouseCommand(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -1,0 +1,69 @@
+#pragma once
+
+// One simulated exploration: the robot scans, every scan goes to the service, and whenever
+// the robot has no goal (at the start, or after reaching or failing one) it asks the
+// service for a plan and sets out for its first goal. The run stops when the strategy
+// says done, or at a cap. Everything happens in simulated time, one LIDAR period per step,
+// so a run is deterministic for given options and seeds, and its speed is limited only by
+// the computation.
+
+#include <cstdint>
+#include <optional>
+
+#include "sceam/simulation/differential_drive.hpp"
+#include "sceam/simulation/exploration_service.hpp"
+#include "sceam/simulation/navigator.hpp"
+#include "sceam/simulation/run_record.hpp"
+#include "sceam/simulation/simulated_lidar.hpp"
+#include "sceam/simulation/world.hpp"
+
+namespace sceam {
+
+struct ExplorationRunOptions {
+  LidarOptions lidar;
+  DriveOptions drive;
+  NavigatorOptions navigator;
+  double max_sim_time_s = 3600.0;
+  int max_decisions = 1000;
+  // Decisions in a row that find the robot off traversable space, each followed by a
+  // turn in place (move_base's rotate recovery), before the run gives up.
+  int max_blocked_decisions = 5;
+  double recovery_turn_s = 2.0;
+  std::optional<Pose2> start;  // default: World::DefaultStart
+
+  // Gives every stochastic component its own seed derived from one.
+  void Seed(std::uint64_t seed);
+};
+
+class ExplorationRun {
+ public:
+  ExplorationRun(const World& world, ExplorationService& service,
+                 const ExplorationRunOptions& options);
+
+  RunRecord Run();
+
+ private:
+  bool Scan();
+  void Stop(StopReason reason, std::string message);
+  bool Decide();
+  void Finish(GoalOutcome outcome, std::string reason);
+  bool Advance(const DriveCommand& command);
+
+  ExplorationService& service_;
+  ExplorationRunOptions options_;
+  DifferentialDrive drive_;
+  SimulatedLidar lidar_;
+  Navigator navigator_;
+  double step_s_;
+  double now_s_ = 0.0;
+  std::uint64_t seq_ = 0;
+  Pose2 estimate_;
+  std::optional<PlannedGoal> goal_;
+  double goal_issued_s_ = 0.0;
+  int blocked_decisions_ = 0;
+  std::optional<Point2> last_instant_goal_;
+  bool stopped_ = false;
+  RunRecord record_;
+};
+
+}  // namespace sceam

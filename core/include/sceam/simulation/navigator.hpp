@@ -1,0 +1,84 @@
+#pragma once
+
+// Goal-directed navigation like move_base: A* on the robot's own map (coarsened and
+// inflated by the robot's radius, never the ground truth), a path follower, a replan
+// whenever a fresh map blocks the path and at a fixed period as the map grows, and a
+// verdict: reached, or failed with a reason a person can act on (no path, goal blocked,
+// stuck, timed out after timeout_s of simulated time).
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sceam/grid/planning_grid.hpp"
+#include "sceam/planning/grid_search.hpp"
+#include "sceam/planning/path_planning_options.hpp"
+#include "sceam/planning/traversability_grid.hpp"
+#include "sceam/simulation/path_follower.hpp"
+
+namespace sceam {
+
+struct NavigatorOptions {
+  PathPlanningOptions planning;
+  PathFollowerOptions follower;
+  double goal_tolerance_m = 0.3;
+  double timeout_s = 60.0;  // move_base's give-up time for one goal
+  // How often a fresh map is taken and the path checked against it: each take copies and
+  // inflates the map, which at 1 s costs more than the rest of the robot together.
+  double map_period_s = 2.0;
+  double replan_period_s = 4.0;   // replan even when not blocked: the map grew
+  double stuck_timeout_s = 10.0;  // failed when it moved less than stuck_distance_m for this long
+  double stuck_distance_m = 0.1;
+};
+
+enum class NavigationState { kIdle, kActive, kReached, kFailed };
+
+struct NavigationStatus {
+  NavigationState state = NavigationState::kIdle;
+  DriveCommand command;
+  std::string reason;  // why it failed; empty otherwise
+};
+
+class Navigator {
+ public:
+  Navigator(const NavigatorOptions& options, const DriveOptions& limits);
+
+  // Starts towards `goal`; `path` (from the planner that chose it, may be empty) is
+  // followed until the first map arrives.
+  void SetGoal(const Point2& goal, std::vector<Point2> path, double now_s);
+  void Cancel() { state_ = NavigationState::kIdle; }
+
+  // Whether a fresh map should be passed to UpdateMap now.
+  bool WantsMap(double now_s) const;
+  void UpdateMap(const PlanningGrid& map, const Pose2& pose, double now_s);
+  // The command for this step, or the verdict.
+  NavigationStatus Update(const Pose2& pose, double now_s);
+
+  const Point2& goal() const { return goal_; }
+  const std::vector<Point2>& path() const { return follower_.path(); }
+  int replans() const { return replans_; }
+  NavigationState state() const { return state_; }
+
+ private:
+  void Fail(std::string reason);
+  bool PathBlocked() const;
+  void Replan(const Pose2& pose);
+
+  NavigatorOptions options_;
+  PathFollower follower_;
+  NavigationState state_ = NavigationState::kIdle;
+  std::string reason_;
+  Point2 goal_{0.0, 0.0};
+  double goal_start_s_ = 0.0;
+  std::optional<double> last_map_s_;
+  double last_plan_s_ = 0.0;
+  bool planned_on_map_ = false;
+  Point2 stuck_anchor_{0.0, 0.0};
+  double stuck_anchor_s_ = 0.0;
+  int replans_ = 0;
+  std::unique_ptr<TraversabilityGrid> grid_;
+  std::unique_ptr<GridSearch> search_;
+};
+
+}  // namespace sceam

@@ -1,0 +1,35 @@
+#pragma once
+
+// The yardstick of a run's path: the shortest open tour from the start through every
+// complete-map viewpoint, over path lengths on the true plan (rasterised, inflated by the
+// robot's radius, as the robot plans), ordered exactly up to the solver's exact limit
+// and by the ant colony beyond. An explorer that knew the plan could do no better than
+// visit these places in this order; oracle ratio = path length / this.
+
+#include <optional>
+#include <vector>
+
+#include "sceam/geometry/polygon.hpp"
+#include "sceam/planning/path_planning_options.hpp"
+#include "sceam/tsp/open_path_solver.hpp"
+
+namespace sceam {
+
+struct OracleTourOptions {
+  PathPlanningOptions paths;
+  GoalOrderOptions order;
+  double raster_resolution_m = 0.05;
+};
+
+struct OracleTour {
+  double length_m = 0.0;
+  std::vector<Point2> order;  // the reachable viewpoints in visiting order
+  int unreachable = 0;        // viewpoints with no path from the start
+};
+
+// None when the start itself is not on traversable space.
+std::optional<OracleTour> ComputeOracleTour(const MultiPolygon& free_space, const Point2& start,
+                                            const std::vector<Point2>& viewpoints,
+                                            const OracleTourOptions& options = {});
+
+}  // namespace sceam

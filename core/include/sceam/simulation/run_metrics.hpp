@@ -1,0 +1,57 @@
+#pragma once
+
+// The scores of one run, as the issue defines them. Everything here is a function of the
+// world, the run's record and the final map, so it repeats exactly for a seed; the wall
+// clock (decision compute time) is measured by the caller and kept apart.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sceam/grid/planning_grid.hpp"
+#include "sceam/simulation/map_coverage.hpp"
+#include "sceam/simulation/oracle_tour.hpp"
+#include "sceam/simulation/path_repetition.hpp"
+#include "sceam/simulation/run_record.hpp"
+#include "sceam/simulation/world.hpp"
+
+namespace sceam {
+
+struct RunMetricsOptions {
+  CoverageOptions coverage;
+  PathRepetitionOptions repetition;
+  OracleTourOptions oracle;
+};
+
+struct RunMetrics {
+  double area_explored = 0.0;  // fraction of the true free cells the map marks free
+  double false_free_percent = 0.0;
+  double explored_area_m2 = 0.0;
+  double true_free_area_m2 = 0.0;
+  double path_length_m = 0.0;
+  double sim_time_s = 0.0;
+  int decisions = 0;
+  int goals_reached = 0;
+  int goals_failed = 0;
+  int goals_unreachable = 0;
+  int rooms = 0;
+  int rooms_visited = 0;  // rooms where the robot stood at a reached goal or started
+  std::optional<double> rooms_visited_fraction;  // none without room ground truth
+  std::optional<double> viewpoint_error_mean_m;  // none without goals or viewpoints
+  double path_repetition = 0.0;
+  std::optional<double> oracle_tour_m;
+  std::optional<double> oracle_ratio;
+  double trajectory_rms_error_m = 0.0;  // corrected poses against the true ones
+  double final_position_error_m = 0.0;
+  bool completed = false;  // the strategy said explored
+  std::string stop_reason;
+  std::string stop_message;
+};
+
+// `truth_viewpoints`: DetectViewpoints of the complete plan (the viewpoint issue's).
+RunMetrics ComputeRunMetrics(const World& world, const RunRecord& record,
+                             const PlanningGrid& final_map,
+                             const std::vector<Point2>& truth_viewpoints,
+                             const RunMetricsOptions& options = {});
+
+}  // namespace sceam

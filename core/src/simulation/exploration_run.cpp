@@ -1,0 +1,170 @@
+#include "sceam/simulation/exploration_run.hpp"
+
+#include <cmath>
+#include <utility>
+
+namespace sceam {
+namespace {
+
+// A goal reached where the last one was reached, without moving, would be proposed again
+// and again (a frontier the robot's scans cannot clear): it is reported failed instead,
+// so that the blacklist removes it.
+constexpr double kSameGoalM = 0.5;
+
+GoalRecord Unreachable(const DroppedGoal& dropped) {
+  GoalRecord record;
+  record.position = dropped.position;
+  record.outcome = GoalOutcome::kUnreachable;
+  record.reason = "dropped by the last plan: " + std::string(ToString(dropped.reason));
+  return record;
+}
+
+}  // namespace
+
+void ExplorationRunOptions::Seed(std::uint64_t seed) {
+  // Distinct odd multipliers keep the streams apart for neighbouring seeds.
+  lidar.seed = seed * 0x9E3779B97F4A7C15ULL + 1;
+  drive.drift.seed = seed * 0xC2B2AE3D27D4EB4FULL + 2;
+}
+
+ExplorationRun::ExplorationRun(const World& world, ExplorationService& service,
+                               const ExplorationRunOptions& options)
+    : service_(service),
+      options_(options),
+      drive_(world, options.drive, options.start.value_or(world.DefaultStart())),
+      lidar_(world.walls(), options.lidar),
+      navigator_(options.navigator, options.drive),
+      step_s_(1.0 / options.lidar.rate_hz) {
+  record_.start = drive_.pose();
+}
+
+void ExplorationRun::Stop(StopReason reason, std::string message) {
+  stopped_ = true;
+  record_.stop = reason;
+  record_.stop_message = std::move(message);
+}
+
+bool ExplorationRun::Scan() {
+  const LaserScan scan = lidar_.Scan(drive_.pose(), now_s_, seq_++);
+  const Pose2 odometry = drive_.ReadOdometry();
+  const Result<ScanOutcome> outcome = service_.AddScan({scan, odometry});
+  if (!outcome) {
+    Stop(StopReason::kServiceError,
+         "scan " + std::to_string(scan.seq) + " refused: " + outcome.error().ToString());
+    return false;
+  }
+  estimate_ = outcome->pose;
+  record_.samples.push_back({now_s_, drive_.pose(), odometry, estimate_});
+  return true;
+}
+
+bool ExplorationRun::Advance(const DriveCommand& command) {
+  drive_.Step(command, step_s_);
+  now_s_ += step_s_;
+  return Scan();
+}
+
+bool ExplorationRun::Decide() {
+  if (record_.decisions >= options_.max_decisions) {
+    Stop(StopReason::kDecisionCap, std::to_string(record_.decisions) + " decisions");
+    return false;
+  }
+  Result<Plan> plan = service_.RequestPlan(estimate_);
+  ++record_.decisions;
+  if (!plan) {
+    Stop(StopReason::kServiceError, "plan refused: " + plan.error().ToString());
+    return false;
+  }
+  record_.decision_log.push_back(
+      {now_s_, plan->status, plan->candidates, static_cast<int>(plan->remaining.size()),
+       static_cast<int>(plan->goals.size()), static_cast<int>(plan->dropped.size()),
+       plan->search_radius_m, plan->reason});
+  if (plan->status == PlanStatus::kRobotBlocked) {
+    if (++blocked_decisions_ > options_.max_blocked_decisions) {
+      Stop(StopReason::kRobotBlocked, plan->reason);
+      return false;
+    }
+    const DriveCommand turn{0.0, options_.drive.max_turn_rate_rad_s};
+    for (double t = 0.0; t < options_.recovery_turn_s && !stopped_; t += step_s_) Advance(turn);
+    return false;
+  }
+  blocked_decisions_ = 0;
+  if (plan->done || plan->goals.empty()) {
+    for (const DroppedGoal& dropped : plan->dropped) {
+      if (dropped.reason == GoalDropReason::kUnreachable ||
+          dropped.reason == GoalDropReason::kNoTraversableCell) {
+        record_.goals.push_back(Unreachable(dropped));
+        record_.goals.back().issued_s = record_.goals.back().finished_s = now_s_;
+        record_.goals.back().true_pose = drive_.pose();
+      }
+    }
+    const bool explored = plan->status == PlanStatus::kExplored;
+    Stop(explored ? StopReason::kExplored : StopReason::kNoReachableGoal,
+         plan->reason.empty() ? std::string(ToString(plan->status)) : plan->reason);
+    return false;
+  }
+  goal_ = plan->goals.front();
+  goal_issued_s_ = now_s_;
+  navigator_.SetGoal(goal_->position, std::move(plan->path), now_s_);
+  return true;
+}
+
+void ExplorationRun::Finish(GoalOutcome outcome, std::string reason) {
+  const bool instant = now_s_ == goal_issued_s_;
+  if (outcome == GoalOutcome::kReached && instant && last_instant_goal_ &&
+      (*last_instant_goal_ - goal_->position).norm() <= kSameGoalM) {
+    outcome = GoalOutcome::kFailed;
+    reason = "reached again without moving: the robot's map does not change there";
+  }
+  if (instant && outcome == GoalOutcome::kReached) {
+    last_instant_goal_ = goal_->position;
+  } else if (!instant) {
+    last_instant_goal_.reset();
+  }
+  GoalRecord record{goal_->id,      goal_->position, outcome,      reason,
+                    goal_issued_s_, now_s_,          drive_.pose()};
+  const Result<Valid> reported = service_.ReportGoal({goal_->id, goal_->position, outcome, reason});
+  record_.goals.push_back(std::move(record));
+  goal_.reset();
+  navigator_.Cancel();
+  if (!reported)
+    Stop(StopReason::kServiceError, "goal report refused: " + reported.error().ToString());
+}
+
+RunRecord ExplorationRun::Run() {
+  if (!Scan()) return record_;
+  while (!stopped_) {
+    if (now_s_ >= options_.max_sim_time_s) {
+      Stop(StopReason::kSimTimeCap,
+           "stopped after " + std::to_string(std::lround(now_s_)) + " s of simulated time");
+      break;
+    }
+    if (!goal_) {
+      Decide();
+      continue;
+    }
+    if (navigator_.WantsMap(now_s_)) {
+      const Result<PlanningGrid> map = service_.Occupancy();
+      if (!map) {
+        Stop(StopReason::kServiceError, "map refused: " + map.error().ToString());
+        break;
+      }
+      navigator_.UpdateMap(*map, estimate_, now_s_);
+    }
+    const NavigationStatus status = navigator_.Update(estimate_, now_s_);
+    if (status.state == NavigationState::kReached) {
+      Finish(GoalOutcome::kReached, {});
+    } else if (status.state == NavigationState::kFailed) {
+      Finish(GoalOutcome::kFailed, status.reason);
+    } else {
+      Advance(status.command);
+    }
+  }
+  record_.sim_time_s = now_s_;
+  record_.path_length_m = drive_.distance_m();
+  record_.bumps = drive_.bumps();
+  record_.replans = navigator_.replans();
+  return record_;
+}
+
+}  // namespace sceam

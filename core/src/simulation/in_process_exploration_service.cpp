@@ -1,0 +1,45 @@
+#include "sceam/simulation/in_process_exploration_service.hpp"
+
+#include "sceam/exploration/map_view.hpp"
+#include "sceam/grid/planning_grid_from_occupancy.hpp"
+
+namespace sceam {
+
+InProcessExplorationService::InProcessExplorationService(const MapperOptions& mapper,
+                                                         StrategyPreset preset,
+                                                         const StrategyOptions& strategy)
+    : mapper_(mapper), strategy_(MakeStrategy(preset, strategy)) {}
+
+Result<ScanOutcome> InProcessExplorationService::AddScan(const OdometryScan& scan) {
+  return mapper_.AddScan(scan);
+}
+
+Result<PlanningGrid> InProcessExplorationService::Occupancy() {
+  return FromOccupancyGrid(mapper_.grid());
+}
+
+Result<MultiPolygon> InProcessExplorationService::Polygons() { return mapper_.Polygons(); }
+
+Result<Plan> InProcessExplorationService::RequestPlan(const Pose2& robot) {
+  const PlanningGrid grid = FromOccupancyGrid(mapper_.grid());
+  const MultiPolygon& polygons = mapper_.Polygons();
+  const MapView view{polygons, grid, mapper_.trajectory().nodes()};
+  return strategy_->Decide(view, robot, state_);
+}
+
+Result<Valid> InProcessExplorationService::ReportGoal(const GoalReport& report) {
+  // By id when the goal came from the last plan, else by where it was.
+  const bool reached = report.outcome == GoalOutcome::kReached;
+  const bool known =
+      reached ? state_.ReportReached(report.goal_id) : state_.ReportFailed(report.goal_id);
+  if (!known) {
+    if (reached) {
+      state_.ReportReached(report.position);
+    } else {
+      state_.ReportFailed(report.position);
+    }
+  }
+  return Valid{};
+}
+
+}  // namespace sceam

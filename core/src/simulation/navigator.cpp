@@ -1,0 +1,121 @@
+#include "sceam/simulation/navigator.hpp"
+
+#include <cstdio>
+#include <limits>
+#include <utility>
+
+#include "sceam/planning/geodesic_distances.hpp"
+
+namespace sceam {
+namespace {
+
+std::string Metres(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+}  // namespace
+
+Navigator::Navigator(const NavigatorOptions& options, const DriveOptions& limits)
+    : options_(options), follower_(options.follower, limits) {}
+
+void Navigator::SetGoal(const Point2& goal, std::vector<Point2> path, double now_s) {
+  state_ = NavigationState::kActive;
+  reason_.clear();
+  goal_ = goal;
+  goal_start_s_ = now_s;
+  planned_on_map_ = false;
+  follower_.SetPath(std::move(path));
+  stuck_anchor_s_ = now_s;
+  stuck_anchor_ = Point2::Constant(std::numeric_limits<double>::quiet_NaN());  // set by Update
+}
+
+void Navigator::Fail(std::string reason) {
+  state_ = NavigationState::kFailed;
+  reason_ = std::move(reason);
+}
+
+bool Navigator::WantsMap(double now_s) const {
+  return state_ == NavigationState::kActive &&
+         (!planned_on_map_ || !last_map_s_ || now_s - *last_map_s_ >= options_.map_period_s);
+}
+
+void Navigator::UpdateMap(const PlanningGrid& map, const Pose2& pose, double now_s) {
+  if (state_ != NavigationState::kActive) return;
+  grid_ = std::make_unique<TraversabilityGrid>(map, options_.planning);
+  search_ = std::make_unique<GridSearch>(*grid_);
+  last_map_s_ = now_s;
+  if (!planned_on_map_ || now_s - last_plan_s_ >= options_.replan_period_s || PathBlocked()) {
+    last_plan_s_ = now_s;
+    Replan(pose);
+  }
+}
+
+bool Navigator::PathBlocked() const {
+  const std::vector<Point2>& path = follower_.path();
+  const double step = grid_->resolution() / 2.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Point2 edge = path[i] - path[i - 1];
+    const int samples = static_cast<int>(edge.norm() / step) + 1;
+    for (int k = 0; k <= samples; ++k) {
+      const Point2 point = path[i - 1] + edge * (static_cast<double>(k) / samples);
+      if (!grid_->IsTraversable(grid_->CellAt(point))) return true;
+    }
+  }
+  return false;
+}
+
+void Navigator::Replan(const Pose2& pose) {
+  ++replans_;
+  const double snap = options_.planning.goal_snap_radius_m;
+  const std::optional<int> start = grid_->NearestTraversable(pose.Translation(), snap);
+  if (!start) {
+    Fail("the robot stands in an obstacle's inflation on its own map (no free cell within " +
+         Metres(snap) + " m)");
+    return;
+  }
+  const std::optional<int> goal = grid_->NearestTraversable(goal_, snap);
+  if (!goal) {
+    Fail("the goal lies in an obstacle, its inflation or unknown space on the robot's map (no " +
+         std::string("free cell within ") + Metres(snap) + " m)");
+    return;
+  }
+  const std::optional<GridPath> path = search_->AStar(*start, *goal);
+  if (!path) {
+    Fail("no path to the goal on the robot's map inflated by " +
+         Metres(options_.planning.robot_radius_m) + " m (a passage narrower than the robot?)");
+    return;
+  }
+  std::vector<Point2> polyline = PathPolyline(*grid_, *path);
+  polyline.front() = pose.Translation();  // start where the robot is, not at its cell centre
+  follower_.SetPath(std::move(polyline));
+  planned_on_map_ = true;
+}
+
+NavigationStatus Navigator::Update(const Pose2& pose, double now_s) {
+  if (state_ != NavigationState::kActive) return {state_, {}, reason_};
+  const Point2 position = pose.Translation();
+  const bool at_goal = (position - goal_).norm() <= options_.goal_tolerance_m;
+  const bool at_path_end = planned_on_map_ && !follower_.path().empty() &&
+                           (position - follower_.path().back()).norm() <= options_.goal_tolerance_m;
+  if (at_goal || at_path_end) {
+    state_ = NavigationState::kReached;
+    return {state_, {}, {}};
+  }
+  if (now_s - goal_start_s_ >= options_.timeout_s) {
+    Fail("not reached within " + Metres(options_.timeout_s) + " s of simulated time");
+    return {state_, {}, reason_};
+  }
+  if (!((position - stuck_anchor_).norm() <= options_.stuck_distance_m)) {
+    stuck_anchor_ = position;
+    stuck_anchor_s_ = now_s;
+  } else if (now_s - stuck_anchor_s_ >= options_.stuck_timeout_s) {
+    Fail("stuck: moved less than " + Metres(options_.stuck_distance_m) + " m in " +
+         Metres(options_.stuck_timeout_s) + " s");
+    return {state_, {}, reason_};
+  }
+  return {state_, follower_.Command(pose), {}};
+}
+
+}  // namespace sceam

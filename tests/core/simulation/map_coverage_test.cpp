@@ -1,0 +1,36 @@
+#include "sceam/simulation/map_coverage.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sceam/grid/grid_raster.hpp"
+#include "simulation_test_plans.hpp"
+
+namespace sceam {
+namespace {
+
+TEST(MapCoverageTest, ThePlanItselfCoversEverythingWithNothingFalse) {
+  const MultiPolygon plan = testing::TwoRoomPlan();
+  const MapCoverage coverage = ComputeMapCoverage(plan, RasterizeFloorPlan(plan, 0.05, 1.0));
+  EXPECT_GT(coverage.true_free_cells, 0u);
+  EXPECT_DOUBLE_EQ(coverage.ExploredFraction(), 1.0);
+  EXPECT_DOUBLE_EQ(coverage.FalseFreePercent(), 0.0);
+}
+
+TEST(MapCoverageTest, HalfAMapCoversHalfAndFreeOutsideIsFalse) {
+  const MultiPolygon square = testing::SquareRoom(4.0);
+  // A map one cell wider than the square on the right, whose left half is unknown.
+  PlanningGrid map = MakePlanningGrid(81, 80, 0.05, {0.0, 0.0}, kFreeCell);
+  for (int y = 0; y < 80; ++y) {
+    for (int x = 0; x < 40; ++x) map.values[map.Index({x, y})] = kUnknownCell;
+  }
+  const MapCoverage coverage = ComputeMapCoverage(square, map);
+  // True free cells: all 80 x 80 inside (walls on cell borders fall in the outer cells);
+  // explored: those with x in [40, 80).
+  EXPECT_EQ(coverage.true_free_cells, 80u * 80u);
+  EXPECT_EQ(coverage.explored_cells, 40u * 80u);
+  EXPECT_EQ(coverage.marked_free_cells, 41u * 80u);
+  EXPECT_EQ(coverage.false_free_cells, 80u);  // the column beyond x = 4
+}
+
+}  // namespace
+}  // namespace sceam

@@ -1,0 +1,67 @@
+#include "sceam/simulation/navigator.hpp"
+
+#include <gtest/gtest.h>
+
+#include "sceam/grid/grid_raster.hpp"
+#include "simulation_test_plans.hpp"
+
+namespace sceam {
+namespace {
+
+struct Outcome {
+  NavigationStatus status;
+  double time_s = 0.0;
+  Pose2 pose;
+};
+
+// Drives a noiseless robot with the plan itself as its map, until a verdict.
+Outcome Navigate(const MultiPolygon& plan, const Pose2& start, const Point2& goal) {
+  const World world(plan);
+  const PlanningGrid map = RasterizeFloorPlan(plan, 0.05);
+  const DriveOptions drive_options;
+  DifferentialDrive drive(world, drive_options, start);
+  Navigator navigator(NavigatorOptions{}, drive_options);
+  navigator.SetGoal(goal, {}, 0.0);
+  for (double t = 0.0; t < 200.0; t += 0.1) {
+    if (navigator.WantsMap(t)) navigator.UpdateMap(map, drive.pose(), t);
+    const NavigationStatus status = navigator.Update(drive.pose(), t);
+    if (status.state != NavigationState::kActive) return {status, t, drive.pose()};
+    drive.Step(status.command, 0.1);
+  }
+  return {};
+}
+
+TEST(NavigatorTest, ReachesAGoalInTheOtherRoomThroughTheDoor) {
+  const Outcome outcome = Navigate(testing::TwoRoomPlan(), {1.0, 1.0, 0.0}, {7.0, 3.0});
+  EXPECT_EQ(outcome.status.state, NavigationState::kReached);
+  EXPECT_LT((outcome.pose.Translation() - Point2(7.0, 3.0)).norm(), 0.31);
+  EXPECT_LT(outcome.time_s, 40.0);  // ~8 m at up to 0.5 m/s, with turns
+}
+
+TEST(NavigatorTest, ADoorNarrowerThanTheRobotFailsWithAReason) {
+  const Outcome outcome = Navigate(testing::TwoRoomPlan(0.3), {1.0, 1.0, 0.0}, {7.0, 3.0});
+  ASSERT_EQ(outcome.status.state, NavigationState::kFailed);
+  EXPECT_NE(outcome.status.reason.find("no path"), std::string::npos) << outcome.status.reason;
+  EXPECT_LT(outcome.time_s, 1.0);
+}
+
+TEST(NavigatorTest, GivesUpAfterTheTimeout) {
+  const World world(testing::TwoRoomPlan());
+  const PlanningGrid map = RasterizeFloorPlan(testing::TwoRoomPlan(), 0.05);
+  NavigatorOptions options;
+  options.timeout_s = 5.0;
+  Navigator navigator(options, DriveOptions{});
+  navigator.SetGoal({7.0, 3.0}, {}, 0.0);
+  navigator.UpdateMap(map, {1.0, 1.0, 0.0}, 0.0);
+  // The robot never moves (its wheels are stuck): the stuck check fires after 10 s, the
+  // timeout first.
+  NavigationStatus status;
+  for (double t = 0.0; t < 20.0 && status.state != NavigationState::kFailed; t += 0.1) {
+    status = navigator.Update({1.0, 1.0, 0.0}, t);
+  }
+  ASSERT_EQ(status.state, NavigationState::kFailed);
+  EXPECT_NE(status.reason.find("not reached within 5 s"), std::string::npos) << status.reason;
+}
+
+}  // namespace
+}  // namespace sceam

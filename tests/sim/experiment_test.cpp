@@ -1,0 +1,93 @@
+#include "experiment.hpp"
+
+#include <gtest/gtest.h>
+
+#include "bench_runner.hpp"
+#include "metrics_json.hpp"
+
+namespace sceam::sim {
+namespace {
+
+// Two 4 m rooms joined by a 1 m door; rooms as ground truth.
+ExperimentPlan TwoRooms() {
+  MultiPolygon plan{{{{0, 0},
+                      {4, 0},
+                      {4, 1.5},
+                      {4.2, 1.5},
+                      {4.2, 0},
+                      {8.2, 0},
+                      {8.2, 4},
+                      {4.2, 4},
+                      {4.2, 2.5},
+                      {4, 2.5},
+                      {4, 4},
+                      {0, 4}},
+                     {}}};
+  return PrepareExperimentPlan("two_rooms", std::move(plan),
+                               RoomMap::FromBoxes({{{0, 0}, {4.1, 4}}, {{4.1, 0}, {8.2, 4}}}),
+                               "test");
+}
+
+ExperimentSettings Coarse(StrategyPreset strategy, std::uint64_t seed) {
+  ExperimentSettings settings;
+  settings.strategy = strategy;
+  settings.seed = seed;
+  settings.run.lidar.beams = 360;
+  settings.run.lidar.rate_hz = 4.0;
+  settings.run.max_sim_time_s = 600.0;
+  return settings;
+}
+
+nlohmann::json WithoutWallClock(nlohmann::json metrics) {
+  metrics.erase("wall_clock");
+  return metrics;
+}
+
+class ExperimentTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { plan_ = new ExperimentPlan(TwoRooms()); }
+  static void TearDownTestSuite() { delete plan_; }
+  static ExperimentPlan* plan_;
+};
+
+ExperimentPlan* ExperimentTest::plan_ = nullptr;
+
+TEST_F(ExperimentTest, SameSeedSameMetricsJsonButTheWallClock) {
+  const ExperimentResult first = RunExperiment(*plan_, Coarse(StrategyPreset::kSceam, 3));
+  const ExperimentResult second = RunExperiment(*plan_, Coarse(StrategyPreset::kSceam, 3));
+  const nlohmann::json a = ExperimentToJson(*plan_, first);
+  const nlohmann::json b = ExperimentToJson(*plan_, second);
+  EXPECT_EQ(WithoutWallClock(a).dump(), WithoutWallClock(b).dump());
+  EXPECT_TRUE(a.contains("wall_clock"));
+  EXPECT_TRUE(a["metrics"]["completed"].get<bool>()) << a["metrics"].dump();
+  EXPECT_EQ(a["metrics"]["rooms_visited"].get<int>(), 2);
+  const ExperimentResult other = RunExperiment(*plan_, Coarse(StrategyPreset::kSceam, 4));
+  EXPECT_NE(WithoutWallClock(ExperimentToJson(*plan_, other)).dump(), WithoutWallClock(a).dump());
+}
+
+TEST_F(ExperimentTest, BenchResultsDoNotDependOnTheNumberOfJobs) {
+  BenchSpec spec;
+  spec.strategies = {StrategyPreset::kNearestFrontier, StrategyPreset::kSceam};
+  spec.runs = 2;
+  spec.settings = Coarse(StrategyPreset::kSceam, 0);
+  const std::vector<ExperimentPlan> plans{*plan_};
+  spec.jobs = 1;
+  const std::vector<ExperimentResult> serial = RunBench(plans, spec);
+  spec.jobs = 2;
+  int done = 0;
+  const std::vector<ExperimentResult> parallel =
+      RunBench(plans, spec, [&](const ExperimentResult&) { ++done; });
+  ASSERT_EQ(serial.size(), 4u);
+  ASSERT_EQ(parallel.size(), 4u);
+  EXPECT_EQ(done, 4);
+  for (std::size_t i = 0; i < serial.size(); ++i) {
+    EXPECT_EQ(serial[i].strategy, parallel[i].strategy);
+    EXPECT_EQ(serial[i].seed, parallel[i].seed);
+    EXPECT_EQ(MetricsToJson(serial[i].metrics).dump(), MetricsToJson(parallel[i].metrics).dump());
+  }
+  EXPECT_EQ(serial[0].seed, 1u);
+  EXPECT_EQ(serial[1].seed, 2u);
+}
+
+}  // namespace
+}  // namespace sceam::sim

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# sceam-sim make-house, run and bench as a user runs them: the files each promises, and one
+# line on stderr with exit status 2 for bad input. Coarse sensors keep it to seconds.
+set -euo pipefail
+bin="$1"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+failures=0
+total=0
+check() {  # name, expected status, command...
+  local name=$1 want=$2
+  shift 2
+  total=$((total + 1))
+  local status=0
+  "$@" >"$tmp/out" 2>"$tmp/err" || status=$?
+  if [[ $status -ne $want ]]; then
+    echo "FAIL $name: exit $status, wanted $want; stderr: $(tail -c 300 "$tmp/err")"
+    failures=$((failures + 1))
+  elif [[ $want -eq 2 ]] && [[ $(wc -l <"$tmp/err") -ne 1 ]]; then
+    echo "FAIL $name: wanted one line on stderr, got: $(cat "$tmp/err")"
+    failures=$((failures + 1))
+  else
+    echo "ok   $name"
+  fi
+}
+expect() {  # name, python assertion over the files in $tmp
+  total=$((total + 1))
+  if /usr/bin/python3 -c "import json, csv, os, sys; t = sys.argv[1]; $2" "$tmp"; then
+    echo "ok   $1"
+  else
+    echo "FAIL $1"
+    failures=$((failures + 1))
+  fi
+}
+coarse=(--beams 180 --rate 4 --max-time 300)
+
+check "make-house" 0 "$bin/sceam-sim" make-house --rooms 3 --seed 2 --out "$tmp/house.json"
+expect "house json" '
+h = json.load(open(t + "/house.json"))
+assert h["outer"] and len(h["meta"]["rooms"]) == 3 and h["meta"]["seed"] == 2, h["meta"]'
+check "run" 0 "$bin/sceam-sim" run --plan "$tmp/house.json" --strategy nearest_frontier --seed 4 \
+  --out "$tmp/run" "${coarse[@]}"
+expect "run files" '
+m = json.load(open(t + "/run/metrics.json"))
+assert m["strategy"] == "nearest_frontier" and m["seed"] == 4
+assert 0 < m["metrics"]["area_explored"] <= 1 and m["metrics"]["rooms"] == 3
+assert m["wall_clock"]["decision_total_s"] > 0 and m["truth"]["room_truth"] == "generated"
+rows = list(csv.DictReader(open(t + "/run/trajectory.csv")))
+assert len(rows) == m["counts"]["scans"] and "est_x" in rows[0]
+assert open(t + "/run/map.pgm", "rb").read(2) == b"P5"
+assert "image: map.pgm" in open(t + "/run/map.yaml").read()
+assert json.load(open(t + "/run/polygons.geojson"))["type"] == "MultiPolygon"'
+check "bench" 0 "$bin/sceam-sim" bench --plans "$tmp/house.json" --houses 1 --house-rooms 2 \
+  --strategies sceam,hybrid50 --runs 2 --jobs 2 --out "$tmp/bench" "${coarse[@]}"
+expect "bench files" '
+md = open(t + "/bench/summary.md").read()
+assert "| sceam | 4 |" in md and "| hybrid50 | 4 |" in md, md
+assert len(open(t + "/bench/runs.csv").read().splitlines()) == 9
+assert len(open(t + "/bench/runs.jsonl").read().splitlines()) == 8
+assert "area_explored_percent" in open(t + "/bench/summary.csv").read()'
+check "unknown strategy" 2 "$bin/sceam-sim" run --plan "$tmp/house.json" --strategy wander
+check "missing plan" 2 "$bin/sceam-sim" run --plan "$tmp/none.json"
+check "start in a wall" 2 "$bin/sceam-sim" run --plan "$tmp/house.json" --start 500,1
+check "bench without plans" 2 "$bin/sceam-sim" bench --runs 1
+check "unwritable house" 2 "$bin/sceam-sim" make-house --out "$tmp/no/such/dir/house.json"
+echo "$((total - failures)) passed, $failures failed"
+[[ $failures -eq 0 ]]
