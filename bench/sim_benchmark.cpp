@@ -36,7 +36,7 @@ void BM_NavigatorMapUpdate(benchmark::State& state) {
   Navigator navigator(NavigatorOptions{}, DriveOptions{});
   double now = 0.0;
   for (auto _ : state) {
-    navigator.SetGoal({1.0, 1.0}, {}, now);
+    navigator.SetGoal({1.0, 1.0}, {}, world.DefaultStart().Translation(), now);
     navigator.UpdateMap(map, world.DefaultStart(), now);
     now += 10.0;
   }

@@ -69,8 +69,8 @@ Plan IsceamStrategy::Decide(const MapView& view, const Pose2& robot, StrategySta
   if (on_stage_done) on_stage_done("combined_peaks");
 
   Plan plan;
-  PlanRemainingViewpoints(goals.positions, goals.scores, view, robot, memory_, goals_, state, plan,
-                          on_stage_done);
+  PlanRemainingViewpoints(goals.positions, goals.scores, view, robot,
+                          {memory_, goals_, completion_}, state, plan, on_stage_done);
   plan.visibility_mesh = visibility.mesh;
   plan.informative_mesh = std::move(informative);
   plan.combined_mesh = std::move(combined);

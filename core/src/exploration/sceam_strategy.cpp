@@ -2,22 +2,49 @@
 
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "sceam/exploration/goal_sequencer.hpp"
 
 namespace sceam {
+namespace {
+
+// Replaces a plan that ran out of viewpoints by the completion's frontier plan, keeping
+// what the viewpoint stages found (candidates, memory, radius) for the caller to see.
+void CompleteWithFrontiers(const MapView& view, const Pose2& robot,
+                           const ViewpointPlanning& options, StrategyState& state, Plan& plan,
+                           const StageCallback& on_stage_done) {
+  const std::string viewpoint_reason = std::move(plan.reason);
+  const PlanStatus viewpoint_status = plan.status;
+  Plan frontier_plan = FrontierStrategy(options.completion.frontier, options.goals)
+                           .Decide(view, robot, state, on_stage_done);
+  frontier_plan.candidates = std::move(plan.candidates);
+  frontier_plan.remaining = std::move(plan.remaining);
+  frontier_plan.search_radius_m = plan.search_radius_m;
+  for (DroppedGoal& dropped : plan.dropped) frontier_plan.dropped.push_back(dropped);
+  frontier_plan.reason = viewpoint_reason + "; " + frontier_plan.reason;
+  // Viewpoints left that cannot be reached are not "explored", frontier or not.
+  if (frontier_plan.done && viewpoint_status == PlanStatus::kNoReachableGoal) {
+    frontier_plan.status = PlanStatus::kNoReachableGoal;
+  }
+  plan = std::move(frontier_plan);
+}
+
+}  // namespace
 
 void PlanRemainingViewpoints(std::span<const Point2> candidates, std::span<const double> scores,
                              const MapView& view, const Pose2& robot,
-                             const SceamMemoryOptions& memory, const GoalPlanningOptions& goals,
-                             StrategyState& state, Plan& plan, const StageCallback& on_stage_done) {
+                             const ViewpointPlanning& options, StrategyState& state, Plan& plan,
+                             const StageCallback& on_stage_done) {
   plan.candidates.assign(candidates.begin(), candidates.end());
-  const MemoryOutcome outcome = ApplySceamMemory(candidates, view.trajectory_nodes, memory, state);
+  const MemoryOutcome outcome =
+      ApplySceamMemory(candidates, view.trajectory_nodes, options.memory, state);
   plan.search_radius_m = outcome.search_radius_m;
   std::vector<GoalCandidate> remaining;
   for (std::size_t i : outcome.remaining) {
     plan.remaining.push_back(candidates[i]);
-    remaining.push_back({candidates[i], i < scores.size() ? scores[i] : 0.0, 0.0});
+    remaining.push_back(
+        {candidates[i], i < scores.size() ? scores[i] : 0.0, 0.0, options.memory.arrival_radius_m});
   }
   if (on_stage_done) on_stage_done("memory");
   if (outcome.exhausted) {
@@ -26,12 +53,18 @@ void PlanRemainingViewpoints(std::span<const Point2> candidates, std::span<const
     char reason[128];
     std::snprintf(reason, sizeof reason,
                   "every viewpoint visited within %.2f m (the radius does not decay below %.2f m)",
-                  outcome.search_radius_m, memory.min_search_radius_m);
+                  outcome.search_radius_m, options.memory.min_search_radius_m);
     plan.reason = candidates.empty() ? "no viewpoints in the map" : reason;
-    state.AssignIds(plan.goals, goals.id_match_radius_m);
+  } else {
+    SequenceGoals(remaining, GoalOrdering{}, view.grid, robot, options.goals, state, plan,
+                  on_stage_done);
+  }
+  const bool out_of_viewpoints = plan.done && plan.status != PlanStatus::kRobotBlocked;
+  if (out_of_viewpoints && options.completion.frontiers) {
+    CompleteWithFrontiers(view, robot, options, state, plan, on_stage_done);
     return;
   }
-  SequenceGoals(remaining, GoalOrdering{}, view.grid, robot, goals, state, plan, on_stage_done);
+  if (outcome.exhausted) state.AssignIds(plan.goals, options.goals.id_match_radius_m);
 }
 
 Plan SceamStrategy::Decide(const MapView& view, const Pose2& robot, StrategyState& state,
@@ -39,8 +72,8 @@ Plan SceamStrategy::Decide(const MapView& view, const Pose2& robot, StrategyStat
   ViewpointResult viewpoints =
       DetectViewpoints(view.polygons, viewpoints_, std::nullopt, on_stage_done);
   Plan plan;
-  PlanRemainingViewpoints(viewpoints.viewpoints, viewpoints.peak_values, view, robot, memory_,
-                          goals_, state, plan, on_stage_done);
+  PlanRemainingViewpoints(viewpoints.viewpoints, viewpoints.peak_values, view, robot,
+                          {memory_, goals_, completion_}, state, plan, on_stage_done);
   plan.visibility_mesh = std::move(viewpoints.mesh);
   return plan;
 }

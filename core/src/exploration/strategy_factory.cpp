@@ -64,10 +64,11 @@ std::unique_ptr<ExplorationStrategy> MakeStrategy(StrategyPreset preset,
                                                   const StrategyOptions& options) {
   switch (preset) {
     case StrategyPreset::kSceam:
-      return std::make_unique<SceamStrategy>(options.viewpoints, options.memory, options.goals);
+      return std::make_unique<SceamStrategy>(options.viewpoints, options.memory, options.goals,
+                                             options.completion);
     case StrategyPreset::kIsceam:
       return std::make_unique<IsceamStrategy>(options.viewpoints, options.memory, options.isceam,
-                                              options.goals);
+                                              options.goals, options.completion);
     case StrategyPreset::kNearestFrontier:
     case StrategyPreset::kInformationGreedy:
     case StrategyPreset::kHybrid25:

@@ -49,4 +49,10 @@ ViewpointOptions ViewpointOptions::Defaults() {
   return options;
 }
 
+ViewpointOptions ViewpointOptions::ForPolygonMap() {
+  ViewpointOptions options = Defaults();
+  options.prep.buffer_m = 0.0;
+  return options;
+}
+
 }  // namespace sceam

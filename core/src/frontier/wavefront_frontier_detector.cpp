@@ -26,6 +26,8 @@ std::optional<GridCoord> WavefrontFrontierDetector::StartCell(const PlanningGrid
 }
 
 bool WavefrontFrontierDetector::IsFrontierCell(const PlanningGrid& grid, int x, int y) const {
+  const std::int8_t value = grid.At({x, y});
+  if (value < 0 || value >= options_.free_below * 100.0) return false;
   return CellThresholds::IsUnknown(grid.At({x - 1, y})) ||
          CellThresholds::IsUnknown(grid.At({x + 1, y})) ||
          CellThresholds::IsUnknown(grid.At({x, y - 1})) ||

@@ -177,7 +177,7 @@ Result<Valid> OccupancyGrid::Insert(const LaserScan& scan, const Pose2& sensor_p
     for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
       const bool is_return = scan.IsReturn(scan.ranges[i]);
       if (pass == 0 ? !is_return : (is_return || !options_.no_return_clears)) continue;
-      const double range = is_return ? scan.ranges[i] : scan.range_max_m;
+      const double range = is_return ? scan.ranges[i] + options_.hit_depth_m : scan.range_max_m;
       const double angle = scan.BeamAngle(i);
       const double bx = range * std::cos(angle), by = range * std::sin(angle);
       endpoints_.emplace_back(sx + c * bx - s * by, sy + s * bx + c * by);

@@ -105,7 +105,8 @@ bool ExplorationRun::Decide() {
   }
   goal_ = plan->goals.front();
   goal_issued_s_ = now_s_;
-  navigator_.SetGoal(goal_->position, std::move(plan->path), now_s_);
+  navigator_.SetGoal(goal_->position, std::move(plan->path), estimate_.Translation(), now_s_,
+                     goal_->arrival_radius_m);
   return true;
 }
 

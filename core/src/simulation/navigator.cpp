@@ -1,5 +1,6 @@
 #include "sceam/simulation/navigator.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <utility>
@@ -20,10 +21,15 @@ std::string Metres(double value) {
 Navigator::Navigator(const NavigatorOptions& options, const DriveOptions& limits)
     : options_(options), follower_(options.follower, limits) {}
 
-void Navigator::SetGoal(const Point2& goal, std::vector<Point2> path, double now_s) {
+void Navigator::SetGoal(const Point2& goal, std::vector<Point2> path, const Point2& robot,
+                        double now_s, std::optional<double> arrival_radius_m) {
   state_ = NavigationState::kActive;
   reason_.clear();
   goal_ = goal;
+  const double tolerance = arrival_radius_m.value_or(options_.goal_tolerance_m);
+  tolerance_m_ = (robot - goal).norm() <= tolerance
+                     ? std::min(tolerance, options_.near_goal_tolerance_m)
+                     : tolerance;
   goal_start_s_ = now_s;
   planned_on_map_ = false;
   follower_.SetPath(std::move(path));
@@ -96,9 +102,9 @@ void Navigator::Replan(const Pose2& pose) {
 NavigationStatus Navigator::Update(const Pose2& pose, double now_s) {
   if (state_ != NavigationState::kActive) return {state_, {}, reason_};
   const Point2 position = pose.Translation();
-  const bool at_goal = (position - goal_).norm() <= options_.goal_tolerance_m;
+  const bool at_goal = (position - goal_).norm() <= tolerance_m_;
   const bool at_path_end = planned_on_map_ && !follower_.path().empty() &&
-                           (position - follower_.path().back()).norm() <= options_.goal_tolerance_m;
+                           (position - follower_.path().back()).norm() <= tolerance_m_;
   if (at_goal || at_path_end) {
     state_ = NavigationState::kReached;
     return {state_, {}, {}};

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "decision_fixtures.hpp"
+#include "sceam/exploration/goal_sequencer.hpp"
 
 namespace sceam {
 namespace {
@@ -12,9 +13,20 @@ class SceamStrategyTest : public ::testing::Test {
   SceamStrategyTest() : plan_(testing::TwoRooms()), grid_(RasterizeFloorPlan(plan_, 0.05)) {}
 
   Plan Decide(const std::vector<Point2>& nodes, const Pose2& robot,
-              const GoalPlanningOptions& goals = {}) {
-    const SceamStrategy strategy(ViewpointOptions::Defaults(), SceamMemoryOptions{}, goals);
+              const GoalPlanningOptions& goals = {}, const CompletionOptions& completion = {}) {
+    const SceamStrategy strategy(ViewpointOptions::Defaults(), SceamMemoryOptions{}, goals,
+                                 completion);
     return strategy.Decide(MapView{plan_, grid_, nodes}, robot, state_);
+  }
+
+  // Room B never seen: only room A is in the polygon map, and room B's cells are unknown.
+  void ForgetRoomB() {
+    plan_ = testing::Box(0, 0, 8, 8);
+    for (int y = 0; y < grid_.height; ++y) {
+      for (int x = 0; x < grid_.width; ++x) {
+        if (grid_.CellCenter({x, y}).x() > 8.2) grid_.values[grid_.Index({x, y})] = kUnknownCell;
+      }
+    }
   }
 
   MultiPolygon plan_;
@@ -33,6 +45,8 @@ TEST_F(SceamStrategyTest, TrajectoryThroughRoomALeavesOnlyRoomB) {
   EXPECT_DOUBLE_EQ(plan.search_radius_m, 2.0);
   EXPECT_TRUE(plan.visibility_mesh.has_value());
   EXPECT_NE(plan.goals[0].id, 0u);
+  // Standing within half the memory radius visits a viewpoint.
+  EXPECT_DOUBLE_EQ(plan.goals[0].arrival_radius_m, SceamMemoryOptions{}.arrival_radius_m);
 
   // The path runs from the robot through the door to the goal.
   ASSERT_GE(plan.path.size(), 2u);
@@ -58,6 +72,31 @@ TEST_F(SceamStrategyTest, DoneOnceBothRoomsWereVisited) {
   EXPECT_EQ(plan.status, PlanStatus::kExplored);
   // 2.0 m decays to 1.0 m, below the 1.3 m minimum: the radius is kept at 2.0.
   EXPECT_DOUBLE_EQ(*state_.search_radius_m, 2.0);
+}
+
+TEST_F(SceamStrategyTest, AnUnseenRoomBehindVisitedViewpointsIsExploredThroughItsFrontier) {
+  ForgetRoomB();
+  const Plan plan = Decide(testing::NodesAlong({1, 4}, {6, 4}), Pose2{6, 4, 0});
+  EXPECT_EQ(plan.candidates.size(), 1u);
+  EXPECT_TRUE(plan.remaining.empty());
+  ASSERT_FALSE(plan.goals.empty());
+  EXPECT_FALSE(plan.done);
+  EXPECT_EQ(plan.status, PlanStatus::kGoalsAhead);
+  // The frontier is the doorway into room B.
+  EXPECT_NEAR(plan.goals[0].position.x(), 8.1, 0.3);
+  EXPECT_NEAR(plan.goals[0].position.y(), 4.0, 0.4);
+  EXPECT_NE(plan.reason.find("every viewpoint visited"), std::string::npos) << plan.reason;
+  // A frontier is seen past only from the frontier itself.
+  EXPECT_DOUBLE_EQ(plan.goals[0].arrival_radius_m, GoalCandidate{}.arrival_radius_m);
+}
+
+TEST_F(SceamStrategyTest, WithoutCompletionTheMethodStopsAtItsLastViewpoint) {
+  ForgetRoomB();
+  const Plan plan = Decide(testing::NodesAlong({1, 4}, {6, 4}), Pose2{6, 4, 0}, {},
+                           CompletionOptions{.frontiers = false});
+  EXPECT_TRUE(plan.goals.empty());
+  EXPECT_TRUE(plan.done);
+  EXPECT_EQ(plan.status, PlanStatus::kExplored);
 }
 
 TEST_F(SceamStrategyTest, ReachedGoalsCountAsVisited) {

@@ -59,6 +59,8 @@ class WavefrontFrontierDetectorTest : public ::testing::Test {
     }
     auto frontier = [&](int x, int y) {
       if (!grid.Contains({x, y}) || !reached[grid.Index({x, y})]) return false;
+      // Only surely free cells (one miss and no hit, or better) border the unknown.
+      if (grid.At({x, y}) >= FrontierDetectionOptions{}.free_below * 100.0) return false;
       return grid.At({x + 1, y}) < 0 || grid.At({x - 1, y}) < 0 || grid.At({x, y + 1}) < 0 ||
              grid.At({x, y - 1}) < 0;
     };

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "sceam/grid/grid_raster.hpp"
 #include "simulation_test_plans.hpp"
 
@@ -15,13 +17,14 @@ struct Outcome {
 };
 
 // Drives a noiseless robot with the plan itself as its map, until a verdict.
-Outcome Navigate(const MultiPolygon& plan, const Pose2& start, const Point2& goal) {
+Outcome Navigate(const MultiPolygon& plan, const Pose2& start, const Point2& goal,
+                 std::optional<double> arrival_radius_m = std::nullopt) {
   const World world(plan);
   const PlanningGrid map = RasterizeFloorPlan(plan, 0.05);
   const DriveOptions drive_options;
   DifferentialDrive drive(world, drive_options, start);
   Navigator navigator(NavigatorOptions{}, drive_options);
-  navigator.SetGoal(goal, {}, 0.0);
+  navigator.SetGoal(goal, {}, start.Translation(), 0.0, arrival_radius_m);
   for (double t = 0.0; t < 200.0; t += 0.1) {
     if (navigator.WantsMap(t)) navigator.UpdateMap(map, drive.pose(), t);
     const NavigationStatus status = navigator.Update(drive.pose(), t);
@@ -45,13 +48,28 @@ TEST(NavigatorTest, ADoorNarrowerThanTheRobotFailsWithAReason) {
   EXPECT_LT(outcome.time_s, 1.0);
 }
 
+TEST(NavigatorTest, AGoalSetBesideTheRobotIsApproachedCloser) {
+  const Outcome outcome = Navigate(testing::TwoRoomPlan(), {1.0, 1.0, 0.0}, {1.25, 1.0});
+  EXPECT_EQ(outcome.status.state, NavigationState::kReached);
+  EXPECT_LT((outcome.pose.Translation() - Point2(1.25, 1.0)).norm(), 0.11);
+  EXPECT_GT(outcome.time_s, 0.0);
+}
+
+TEST(NavigatorTest, AViewpointIsReachedWithinThePlansArrivalRadius) {
+  const Outcome outcome = Navigate(testing::TwoRoomPlan(), {1.0, 1.0, 0.0}, {3.5, 1.0}, 1.0);
+  EXPECT_EQ(outcome.status.state, NavigationState::kReached);
+  const double left = (outcome.pose.Translation() - Point2(3.5, 1.0)).norm();
+  EXPECT_LE(left, 1.0);
+  EXPECT_GT(left, 0.6);  // it stopped at the radius, not at the goal's 0.3 m default
+}
+
 TEST(NavigatorTest, GivesUpAfterTheTimeout) {
   const World world(testing::TwoRoomPlan());
   const PlanningGrid map = RasterizeFloorPlan(testing::TwoRoomPlan(), 0.05);
   NavigatorOptions options;
   options.timeout_s = 5.0;
   Navigator navigator(options, DriveOptions{});
-  navigator.SetGoal({7.0, 3.0}, {}, 0.0);
+  navigator.SetGoal({7.0, 3.0}, {}, {1.0, 1.0}, 0.0);
   navigator.UpdateMap(map, {1.0, 1.0, 0.0}, 0.0);
   // The robot never moves (its wheels are stuck): the stuck check fires after 10 s, the
   // timeout first.

@@ -15,6 +15,7 @@ struct GoalCandidate {
   Point2 position{0, 0};
   double score = 0.0;  // kept on the goal; ties in the cost order go to the higher score
   double gain = 0.0;   // for kLowestCost: what visiting it is worth (frontier size, metres)
+  double arrival_radius_m = 0.3;  // copied to the PlannedGoal
 };
 
 // kShortestOpenPath visits every goal in the order of the shortest open path from the

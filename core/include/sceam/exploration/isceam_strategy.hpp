@@ -3,6 +3,7 @@
 #include "sceam/exploration/goal_planning_options.hpp"
 #include "sceam/exploration/isceam_meshes.hpp"
 #include "sceam/exploration/sceam_memory.hpp"
+#include "sceam/exploration/sceam_strategy.hpp"
 #include "sceam/exploration/strategy.hpp"
 
 namespace sceam {
@@ -27,8 +28,13 @@ struct IsceamOptions {
 class IsceamStrategy : public ExplorationStrategy {
  public:
   IsceamStrategy(const ViewpointOptions& viewpoints, const SceamMemoryOptions& memory,
-                 const IsceamOptions& isceam, const GoalPlanningOptions& goals)
-      : viewpoints_(viewpoints), memory_(memory), isceam_(isceam), goals_(goals) {}
+                 const IsceamOptions& isceam, const GoalPlanningOptions& goals,
+                 const CompletionOptions& completion = {})
+      : viewpoints_(viewpoints),
+        memory_(memory),
+        isceam_(isceam),
+        goals_(goals),
+        completion_(completion) {}
 
   Plan Decide(const MapView& view, const Pose2& robot, StrategyState& state,
               const StageCallback& on_stage_done = nullptr) const override;
@@ -38,6 +44,7 @@ class IsceamStrategy : public ExplorationStrategy {
   SceamMemoryOptions memory_;
   IsceamOptions isceam_;
   GoalPlanningOptions goals_;
+  CompletionOptions completion_;
 };
 
 }  // namespace sceam

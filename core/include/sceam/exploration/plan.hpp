@@ -36,6 +36,11 @@ struct PlannedGoal {
   Point2 requested{0, 0};   // the candidate as the strategy proposed it
   double score = 0.0;       // the strategy's: peak height, or minus the frontier cost
   double distance_m = 0.0;  // path length from the robot
+  // How close counts as reached. A viewpoint is visited from anywhere within SCEAM's
+  // memory radius, so driving to its very centre and back out costs path for nothing
+  // (a 10-room house: 110 m with 0.3 m, 78 m with 1 m); a frontier must be stood on to
+  // be seen past.
+  double arrival_radius_m = 0.3;
 };
 
 struct DroppedGoal {

@@ -14,6 +14,10 @@ struct SceamMemoryOptions {
   double search_radius_m = 2.0;
   double radius_decay = 0.5;  // lambda
   double min_search_radius_m = 1.3;
+  // A viewpoint goal counts as reached this close: half the radius the memory counts
+  // as visited, so that the robot leaves it visited even after the radius has decayed
+  // once (2.0 -> 1.0 m is below the 1.3 m minimum, so it never decays further).
+  double arrival_radius_m = 1.0;
 };
 
 struct MemoryOutcome {

@@ -25,8 +25,9 @@ enum class StrategyPreset {
 // Every tunable of the decision layer, one home each. The frontier presets override the
 // frontier cost weights (their alpha); everything else applies as given.
 struct StrategyOptions {
-  ViewpointOptions viewpoints = ViewpointOptions::Defaults();
+  ViewpointOptions viewpoints = ViewpointOptions::ForPolygonMap();
   SceamMemoryOptions memory;
+  CompletionOptions completion;
   IsceamOptions isceam;
   FrontierStrategyOptions frontier;
   GoalPlanningOptions goals;

@@ -52,6 +52,10 @@ struct ViewpointOptions {
   static ViewpointOptions Method();
   // Ours: finds a viewpoint in every room of office floors as well as houses.
   static ViewpointOptions Defaults();
+  // Defaults for a polygon map built from scans, whose keyframes PolygonMap has already
+  // shrunk by its buffer: shrinking again would close 0.8 m doorways (0.8 - 4 x 0.25 < 0)
+  // and hide every room seen through one.
+  static ViewpointOptions ForPolygonMap();
 };
 
 // Training points with their targets (depth, in metres), e.g. the reference's

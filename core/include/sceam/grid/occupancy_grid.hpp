@@ -29,6 +29,11 @@ struct OccupancyGridOptions {
   double miss_log_odds = -0.4;  // p = 0.40
   double min_log_odds = -2.0;   // p = 0.12
   double max_log_odds = 3.5;    // p = 0.97
+  // A return lies on the obstacle's face; the occupied space is behind it. The hit goes
+  // this far beyond the measured range, so that range noise in front of a face that
+  // lies on a cell boundary does not mark the free cell before it (a simulated house
+  // lost 3 % of its free area that way, walls on a 5 cm lattice being common).
+  double hit_depth_m = 0.02;
   // A no-return beam clears the cells up to range_max (off: glass and open doors at 80 m
   // would wipe real walls).
   bool no_return_clears = false;

@@ -23,6 +23,10 @@ struct NavigatorOptions {
   PathPlanningOptions planning;
   PathFollowerOptions follower;
   double goal_tolerance_m = 0.3;
+  // A goal set within goal_tolerance_m of the robot must be approached this close instead:
+  // the strategy chose it knowing where the robot stood (a frontier beside a door jamb
+  // clears only from the frontier itself).
+  double near_goal_tolerance_m = 0.1;
   double timeout_s = 60.0;  // move_base's give-up time for one goal
   // How often a fresh map is taken and the path checked against it: each take copies and
   // inflates the map, which at 1 s costs more than the rest of the robot together.
@@ -44,9 +48,11 @@ class Navigator {
  public:
   Navigator(const NavigatorOptions& options, const DriveOptions& limits);
 
-  // Starts towards `goal`; `path` (from the planner that chose it, may be empty) is
-  // followed until the first map arrives.
-  void SetGoal(const Point2& goal, std::vector<Point2> path, double now_s);
+  // Starts from `robot` towards `goal`; `path` (from the planner that chose it, may be
+  // empty) is followed until the first map arrives. The goal is reached within
+  // `arrival_radius_m` (the plan's), or goal_tolerance_m when none is given.
+  void SetGoal(const Point2& goal, std::vector<Point2> path, const Point2& robot, double now_s,
+               std::optional<double> arrival_radius_m = std::nullopt);
   void Cancel() { state_ = NavigationState::kIdle; }
 
   // Whether a fresh map should be passed to UpdateMap now.
@@ -70,6 +76,7 @@ class Navigator {
   NavigationState state_ = NavigationState::kIdle;
   std::string reason_;
   Point2 goal_{0.0, 0.0};
+  double tolerance_m_ = 0.0;
   double goal_start_s_ = 0.0;
   std::optional<double> last_map_s_;
   double last_plan_s_ = 0.0;

@@ -58,6 +58,7 @@ void VisitFields(V& v, OccupancyGridOptions& o) {
   v.Number("miss_log_odds", o.miss_log_odds, {-20.0, 0.0});
   v.Number("min_log_odds", o.min_log_odds, {-50.0, 0.0});
   v.Number("max_log_odds", o.max_log_odds, {0.0, 50.0});
+  v.Number("hit_depth_m", o.hit_depth_m, {0.0, 1.0});
   v.Boolean("no_return_clears", o.no_return_clears);
   v.Count("max_cells", o.max_cells, {1, 16'000'000});
   v.Box("region", o.region, 10'000.0);
