@@ -22,6 +22,15 @@ if(SCEAM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer targets of every decoder (tests/fuzz; clang only): the libraries get coverage
+# instrumentation and the sanitizers, the targets libFuzzer's main.
+option(SCEAM_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+if(SCEAM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # Where the shared test data lives (../shared beside the checkout, in CI too).
@@ -52,5 +61,8 @@ add_subdirectory(sim)
 
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(SCEAM_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 add_subdirectory(bench)

@@ -30,6 +30,7 @@ servers:
 tags:
   - name: sessions
   - name: maps
+  - name: renders
   - name: system
 components:
   securitySchemes:
@@ -94,6 +95,14 @@ components:
         application/problem+json: {schema: {$ref: '#/components/schemas/Problem'}}
     NotModified:
       description: The client's If-None-Match names the current revision.
+    StreamsFull:
+      description: >-
+        Every event stream slot (`--max-streams`) is taken; retry after the given
+        seconds. Streams are capped so that they never starve other requests.
+      headers:
+        Retry-After: {schema: {type: string, pattern: '^[0-9]+$'}}
+      content:
+        application/problem+json: {schema: {$ref: '#/components/schemas/Problem'}}
   schemas:
     Problem:
       type: object
@@ -146,6 +155,125 @@ components:
       properties:
         viewpoints: {$ref: '#/components/schemas/ViewpointOptions'}
         mapping: {$ref: '#/components/schemas/MapperOptions'}
+        exploration: {$ref: '#/components/schemas/ExplorationOptions'}
+    ExplorationOptions:
+      type: object
+      description: >-
+        The decision layer: the strategy a plan uses unless the request names another,
+        SCEAM's trajectory memory and completion rule, iSCEAM's informative mesh, the
+        frontier baselines, and how goals are reached and ordered (A* on an inflated
+        planning grid, Held-Karp or ant colony).
+      additionalProperties: false
+      properties:
+        strategy: {$ref: '#/components/schemas/StrategyName'}
+        memory:
+          type: object
+          additionalProperties: false
+          properties:
+            search_radius_m: {type: number, minimum: 0, maximum: 1000}
+            radius_decay: {type: number, minimum: 0, maximum: 1}
+            min_search_radius_m: {type: number, minimum: 0, maximum: 1000}
+            arrival_radius_m: {type: number, minimum: 0, maximum: 1000}
+        completion:
+          type: object
+          description: >-
+            What SCEAM and iSCEAM do once their memory has no viewpoint left: with
+            `frontiers`, go to the cheapest reachable frontier; done only when none is left.
+          additionalProperties: false
+          properties:
+            frontiers: {type: boolean}
+            frontier: {$ref: '#/components/schemas/FrontierOptions'}
+        isceam:
+          type: object
+          additionalProperties: false
+          properties:
+            informative:
+              type: object
+              description: The GP over the grid's uncertain cells (p_low < p < p_high).
+              additionalProperties: false
+              properties:
+                p_low: {type: number, minimum: 0, maximum: 1}
+                p_high: {type: number, minimum: 0, maximum: 1}
+                max_samples: {type: integer, minimum: 1, maximum: 5000}
+                seed: {type: integer, minimum: 0}
+                gp:
+                  type: object
+                  additionalProperties: false
+                  properties:
+                    kernel: {type: string, enum: [matern52, rbf]}
+                    length_scale_m: {type: number, minimum: 0.01, maximum: 100}
+                    signal_variance: {type: number, minimum: 0.000001, maximum: 1000000}
+                    noise_variance: {type: number, minimum: 1.0e-10, maximum: 1000}
+                    prior_mean: {type: string, enum: [zero, depth]}
+            informative_weight: {type: number, minimum: 0, maximum: 1000}
+            zeta: {type: number, minimum: 0, maximum: 1}
+            peak_min_distance_m: {type: number, minimum: 0, maximum: 100}
+            fallback_radius_m: {type: number, minimum: 0, maximum: 100}
+        frontier: {$ref: '#/components/schemas/FrontierOptions'}
+        goals:
+          type: object
+          additionalProperties: false
+          properties:
+            paths:
+              type: object
+              additionalProperties: false
+              properties:
+                resolution_m: {type: number, minimum: 0.01, maximum: 10}
+                robot_radius_m: {type: number, minimum: 0, maximum: 10}
+                thresholds: {$ref: '#/components/schemas/CellThresholds'}
+                unknown_is_traversable: {type: boolean}
+                goal_snap_radius_m: {type: number, minimum: 0, maximum: 100}
+            order:
+              type: object
+              additionalProperties: false
+              properties:
+                exact_max_goals: {type: integer, minimum: 0, maximum: 16}
+                ant_colony:
+                  type: object
+                  additionalProperties: false
+                  properties:
+                    variant: {type: string, enum: [elitist, colony_system, max_min]}
+                    colony_size: {type: integer, minimum: 1, maximum: 1000}
+                    iterations: {type: integer, minimum: 1, maximum: 100000}
+                    alpha: {type: number, minimum: 0, maximum: 100}
+                    beta: {type: number, minimum: 0, maximum: 100}
+                    rho: {type: number, minimum: 0, maximum: 1}
+                    deposit: {type: number, minimum: 0, maximum: 1000000}
+                    elitist_weight: {type: number, minimum: 0, maximum: 1000000}
+                    exploitation: {type: number, minimum: 0, maximum: 1}
+                    local_evaporation: {type: number, minimum: 0, maximum: 1}
+                    max_min_best_chance: {type: number, minimum: 0, maximum: 1}
+                    two_opt_each_iteration: {type: boolean}
+                    stagnation_iterations: {type: integer, minimum: 0, maximum: 100000}
+                    seed: {type: integer, minimum: 0}
+            blacklist_radius_m: {type: number, minimum: 0, maximum: 100}
+            id_match_radius_m: {type: number, minimum: 0, maximum: 100}
+    FrontierOptions:
+      type: object
+      description: >-
+        Frontier goals as explore_lite scores them: potential_scale x path length -
+        gain_scale x frontier size (the presets set both scales).
+      additionalProperties: false
+      properties:
+        detection:
+          type: object
+          additionalProperties: false
+          properties:
+            min_frontier_size_m: {type: number, minimum: 0, maximum: 100}
+            thresholds: {$ref: '#/components/schemas/CellThresholds'}
+            free_below: {type: number, minimum: 0, maximum: 1}
+            start_search_radius_m: {type: number, minimum: 0, maximum: 100}
+        potential_scale: {type: number, minimum: 0, maximum: 1000000}
+        gain_scale: {type: number, minimum: 0, maximum: 1000000}
+        goal_cell: {type: string, enum: [closest, middle]}
+    CellThresholds:
+      type: object
+      additionalProperties: false
+      properties:
+        occupied: {type: number, minimum: 0, maximum: 1}
+    StrategyName:
+      type: string
+      enum: [sceam, isceam, nearest_frontier, information_greedy, hybrid25, hybrid50, hybrid75]
     ViewpointOptions:
       type: object
       additionalProperties: false
@@ -260,6 +388,7 @@ components:
             miss_log_odds: {type: number, minimum: -20, maximum: 0}
             min_log_odds: {type: number, minimum: -50, maximum: 0}
             max_log_odds: {type: number, minimum: 0, maximum: 50}
+            hit_depth_m: {type: number, minimum: 0, maximum: 1}
             no_return_clears: {type: boolean}
             max_cells:
               type: integer
@@ -576,7 +705,7 @@ components:
       required: [layer, revision, grid, mean, variance, inside]
       additionalProperties: false
       properties:
-        layer: {type: string, enum: [visibility]}
+        layer: {type: string, enum: [visibility, informative, combined]}
         revision: {type: integer, minimum: 0}
         grid:
           type: object
@@ -601,6 +730,139 @@ components:
           type: array
           description: 1 where the cell lies inside the (prepared) map.
           items: {type: integer, enum: [0, 1]}
+    # ---- decisions ----
+    PlanRequest:
+      type: object
+      additionalProperties: false
+      properties:
+        strategy: {$ref: '#/components/schemas/StrategyName'}
+        pose: {$ref: '#/components/schemas/Pose'}
+    PlannedGoal:
+      type: object
+      required: [id, position, requested, score, distance_m, arrival_radius_m]
+      additionalProperties: false
+      properties:
+        id:
+          type: integer
+          minimum: 1
+          description: >-
+            Stable across plans: a goal within `exploration.goals.id_match_radius_m` of one
+            the last plan issued keeps its id.
+        position: {$ref: '#/components/schemas/Point'}
+        requested: {$ref: '#/components/schemas/Point'}
+        score: {type: number}
+        distance_m: {type: number, minimum: 0}
+        arrival_radius_m:
+          type: number
+          minimum: 0
+          description: >-
+            How close the robot must come for the goal to count as reached: half SCEAM's
+            memory radius for a viewpoint (standing there visits it), 0.3 m for a frontier.
+    Plan:
+      type: object
+      required: [plan_id, revision, strategy, pose, status, done, reason, goals, first_goal, path,
+                 path_length_m, candidates, remaining, dropped, order, search_radius_m, meshes,
+                 compute_ms]
+      additionalProperties: false
+      properties:
+        plan_id: {type: integer, minimum: 1}
+        revision: {type: integer, minimum: 0}
+        strategy: {$ref: '#/components/schemas/StrategyName'}
+        pose: {$ref: '#/components/schemas/Pose'}
+        status:
+          type: string
+          enum: [goals_ahead, explored, no_reachable_goal, robot_blocked]
+          description: >-
+            explored and no_reachable_goal come with done; robot_blocked means the pose is
+            not on traversable space (turn in place, then plan again).
+        done: {type: boolean}
+        reason: {type: string}
+        goals:
+          type: array
+          description: The reachable goals in visiting order.
+          items: {$ref: '#/components/schemas/PlannedGoal'}
+        first_goal: {type: [integer, 'null']}
+        path:
+          type: array
+          description: The robot to the first goal, an A* polyline of planning-cell centres.
+          items: {$ref: '#/components/schemas/Point'}
+        path_length_m: {type: number, minimum: 0}
+        candidates: {type: array, items: {$ref: '#/components/schemas/Point'}}
+        remaining:
+          type: array
+          description: The candidates the strategy's memory keeps (not yet visited).
+          items: {$ref: '#/components/schemas/Point'}
+        dropped:
+          type: array
+          items:
+            type: object
+            required: [position, reason]
+            additionalProperties: false
+            properties:
+              position: {$ref: '#/components/schemas/Point'}
+              reason:
+                type: string
+                enum: [outside_region, blacklisted, no_traversable_cell, unreachable, duplicate]
+        order:
+          type: object
+          required: [method, proven_optimal, iterations, length_m]
+          additionalProperties: false
+          properties:
+            method: {type: string, enum: [trivial, held_karp, ant_colony]}
+            proven_optimal: {type: boolean}
+            iterations: {type: integer, minimum: 0}
+            length_m: {type: number, minimum: 0}
+        search_radius_m: {type: number, minimum: 0}
+        meshes:
+          type: array
+          description: The mesh layers this decision computed (GET .../mesh?layer=).
+          items: {type: string, enum: [visibility, informative, combined]}
+        compute_ms: {type: number, minimum: 0}
+    GoalResultRequest:
+      type: object
+      required: [outcome]
+      additionalProperties: false
+      properties:
+        outcome: {type: string, enum: [reached, failed, unreachable]}
+        reason: {type: string, maxLength: 1000, description: Required unless reached.}
+        position:
+          $ref: '#/components/schemas/Point'
+          description: Where the goal was; needed only for a goal the last plan did not issue.
+    GoalResult:
+      type: object
+      required: [goal_id, outcome, known, revision, failed_goals, reached_goals]
+      additionalProperties: false
+      properties:
+        goal_id: {type: integer, minimum: 0}
+        outcome: {type: string, enum: [reached, failed, unreachable]}
+        known: {type: boolean, description: The last plan issued this goal id.}
+        revision: {type: integer, minimum: 0}
+        failed_goals: {type: integer, minimum: 0, description: The blacklist's size.}
+        reached_goals: {type: integer, minimum: 0}
+    UnvisitedViewpoints:
+      type: object
+      required: [revision, strategy, viewpoints, candidates, search_radius_m, done, status, plan_id]
+      additionalProperties: false
+      properties:
+        revision: {type: integer, minimum: 0}
+        strategy: {$ref: '#/components/schemas/StrategyName'}
+        viewpoints:
+          type: array
+          description: The candidates the strategy has not visited yet.
+          items:
+            type: object
+            required: [x, y]
+            additionalProperties: false
+            properties:
+              x: {type: number}
+              y: {type: number}
+        candidates: {type: array, items: {$ref: '#/components/schemas/Point'}}
+        search_radius_m: {type: number, minimum: 0}
+        done: {type: boolean}
+        status: {type: string, enum: [goals_ahead, explored, no_reachable_goal, robot_blocked]}
+        plan_id:
+          type: [integer, 'null']
+          description: The plan this set was taken from; null when computed afresh.
     Health:
       type: object
       required: [status, sessions, uptime_s]
@@ -644,6 +906,37 @@ paths:
           content:
             application/json: {schema: {$ref: '#/components/schemas/SessionList'}}
         '401': {$ref: '#/components/responses/Unauthorized'}
+  /v1/sessions/import:
+    post:
+      tags: [sessions]
+      operationId: importSession
+      summary: A new session from an export (GET .../export), replayed line by line.
+      description: >-
+        Each line goes through the same code as the live routes (scans in batches), so the
+        new session reaches the export's revision with the same maps and strategy memory,
+        and makes the same next plan. A bad line is refused naming it (`lines[7].ranges`)
+        and leaves no session behind; the "end" line's revision must be reached.
+      security: [{bearer: []}]
+      requestBody:
+        required: true
+        content:
+          application/x-ndjson: {schema: {type: string}}
+          application/jsonl: {schema: {type: string}}
+      responses:
+        '201':
+          description: Imported.
+          headers:
+            Location: {schema: {type: string}}
+          content:
+            application/json: {schema: {$ref: '#/components/schemas/SessionDetail'}}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/sessions/{id}:
     parameters: [{$ref: '#/components/parameters/SessionId'}]
     get:
@@ -736,6 +1029,119 @@ paths:
         '415': {$ref: '#/components/responses/UnsupportedMediaType'}
         '422': {$ref: '#/components/responses/Unprocessable'}
         '503': {$ref: '#/components/responses/Unavailable'}
+  /v1/sessions/{id}/plan:
+    parameters: [{$ref: '#/components/parameters/SessionId'}]
+    post:
+      tags: [decisions]
+      operationId: plan
+      summary: The next decision; its goals keep their ids across replans.
+      description: >-
+        Runs the session's strategy (or the request's) from the request's pose (or the
+        last corrected one) on the current maps: candidates, the ones its memory keeps,
+        the reachable ones in visiting order, the path to the first, and `done` when
+        nothing is left. The strategy's memory (search radius, issued goal ids) is
+        committed with the plan. A floor plan without scans is planned on its raster.
+      security: [{bearer: []}]
+      requestBody:
+        required: false
+        content:
+          application/json: {schema: {$ref: '#/components/schemas/PlanRequest'}}
+      responses:
+        '200':
+          description: The plan.
+          content:
+            application/json: {schema: {$ref: '#/components/schemas/Plan'}}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+  /v1/sessions/{id}/goals/{goal_id}/result:
+    parameters:
+      - $ref: '#/components/parameters/SessionId'
+      - name: goal_id
+        in: path
+        required: true
+        schema: {type: string, pattern: '^[0-9]{1,19}$'}
+    post:
+      tags: [decisions]
+      operationId: reportGoal
+      summary: A goal reached or failed, for the strategy's memory and blacklist.
+      description: >-
+        Reached goals count as visited (SCEAM's memory); failed and unreachable ones are
+        blacklisted (no goal is planned within `exploration.goals.blacklist_radius_m`).
+        Durable like the scans. 404 for a goal id the last plan did not issue unless the
+        body gives its position.
+      security: [{bearer: []}]
+      requestBody:
+        required: true
+        content:
+          application/json: {schema: {$ref: '#/components/schemas/GoalResultRequest'}}
+      responses:
+        '200':
+          description: Recorded.
+          content:
+            application/json: {schema: {$ref: '#/components/schemas/GoalResult'}}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '415': {$ref: '#/components/responses/UnsupportedMediaType'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+        '503': {$ref: '#/components/responses/Unavailable'}
+  /v1/sessions/{id}/events:
+    parameters: [{$ref: '#/components/parameters/SessionId'}]
+    get:
+      tags: [decisions]
+      operationId: events
+      summary: Server-sent events of the session.
+      description: >-
+        `hello` first ({session, revision, last_event_id}: the stream is subscribed), then
+        in the order they happen: `revision` ({revision, cause: scans|floor_plan,
+        scan_count, map_source}), `plan` ({plan_id, revision, strategy, status, done,
+        goals, first_goal}), `goal` ({goal_id, outcome, reason, known}), `done` (after the
+        plan that says so: {plan_id, revision, status, reason}) and `closed` when the
+        session is deleted. Events carry ids; Last-Event-ID (or ?after=) resumes after one
+        (the last 512 are kept). An idle stream gets a comment line every
+        `--stream-heartbeat-s`. Each open stream holds a worker: at most `--max-streams`
+        are open, beyond that 503 with Retry-After.
+      parameters:
+        - {name: Last-Event-ID, in: header, schema: {type: string, pattern: '^[0-9]+$'}}
+        - {name: after, in: query, schema: {type: string, pattern: '^[0-9]+$'}}
+      responses:
+        '200':
+          description: text/event-stream, open until the client leaves.
+          content:
+            text/event-stream: {schema: {type: string}}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '503': {$ref: '#/components/responses/StreamsFull'}
+  /v1/sessions/{id}/export:
+    parameters: [{$ref: '#/components/parameters/SessionId'}]
+    get:
+      tags: [sessions]
+      operationId: exportSession
+      summary: The session as JSON lines, to attach to a bug report or replay elsewhere.
+      description: >-
+        One JSON object per line: {"type": "session", "format": "sceam-session",
+        "version": 1, id, name, created_at, config}, then every change in the order it was
+        made: "floor_plan" {format, geometry}, "scan" (the scan's own fields), "plan"
+        {plan_id, revision, request{strategy, pose}, goals, state}, "goal_result"
+        {goal_id, outcome, reason, position, state} (state: the strategy's memory after
+        it), and last {"type": "end", "revision"}. POST it to /v1/sessions/import.
+      responses:
+        '200':
+          description: The lines.
+          headers:
+            Content-Disposition: {schema: {type: string}}
+          content:
+            application/x-ndjson: {schema: {type: string}}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
   /v1/sessions/{id}/polygon:
     parameters: [{$ref: '#/components/parameters/SessionId'}]
     get:
@@ -796,16 +1202,28 @@ paths:
       tags: [maps]
       operationId: getViewpoints
       summary: Viewpoints of the visibility mesh of the current revision (cached).
+      description: >-
+        With `strategy` (empty: the session's), the strategy's unvisited set instead: the
+        candidates its memory keeps, from the last plan when nothing changed since, else
+        from a decision on a copy of the memory (which stays as it was).
       parameters:
         - {name: If-None-Match, in: header, schema: {type: string}}
+        - name: strategy
+          in: query
+          schema: {type: string, enum: ['', sceam, isceam, nearest_frontier, information_greedy, hybrid25, hybrid50, hybrid75]}
       responses:
         '200':
           description: The viewpoints.
           headers:
             ETag: {$ref: '#/components/headers/ETag'}
           content:
-            application/json: {schema: {$ref: '#/components/schemas/Viewpoints'}}
+            application/json:
+              schema:
+                oneOf:
+                  - $ref: '#/components/schemas/Viewpoints'
+                  - $ref: '#/components/schemas/UnvisitedViewpoints'
         '304': {$ref: '#/components/responses/NotModified'}
+        '400': {$ref: '#/components/responses/BadRequest'}
         '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
         '409': {$ref: '#/components/responses/Conflict'}
@@ -814,7 +1232,11 @@ paths:
       - $ref: '#/components/parameters/SessionId'
       - name: layer
         in: query
-        schema: {type: string, enum: [visibility], default: visibility}
+        schema: {type: string, enum: [visibility, informative, combined], default: visibility}
+        description: >-
+          visibility: the GP of wall distance; informative: iSCEAM's GP over the grid's
+          uncertain cells (409 without scans or without uncertain cells); combined:
+          normalise(visibility + weight x informative) thresholded at zeta.
       - name: format
         in: query
         schema: {type: string, enum: [json, bin, ply], default: json}
@@ -830,7 +1252,7 @@ paths:
         - {name: If-None-Match, in: header, schema: {type: string}}
       responses:
         '200':
-          description: The visibility mesh of the current revision.
+          description: The layer's mesh of the current revision.
           headers:
             ETag: {$ref: '#/components/headers/ETag'}
             X-Revision: {$ref: '#/components/headers/Revision'}
@@ -843,6 +1265,80 @@ paths:
         '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
         '409': {$ref: '#/components/responses/Conflict'}
+  /v1/sessions/{id}/render/mesh.png:
+    parameters:
+      - $ref: '#/components/parameters/SessionId'
+      - name: layer
+        in: query
+        schema: {type: string, enum: [visibility, informative, combined], default: visibility}
+        description: As for /mesh (informative is a 409 without scans or uncertain cells).
+      - {name: width, in: query, schema: {type: integer, minimum: 16, maximum: 4096, default: 800}}
+      - {name: height, in: query, schema: {type: integer, minimum: 16, maximum: 4096, default: 600}}
+      - name: azimuth
+        in: query
+        schema: {type: number, minimum: -360, maximum: 360, default: -60}
+        description: >-
+          Degrees, where the camera stands, counter-clockwise from the map's +x axis.
+      - name: elevation
+        in: query
+        schema: {type: number, minimum: 0, maximum: 90, default: 35}
+        description: >-
+          Degrees above the horizon; 90 looks straight down (north up at azimuth -90).
+    get:
+      tags: [renders]
+      operationId: renderMesh
+      summary: The layer's mesh as a lit, viridis-coloured height field (PNG).
+      description: >-
+        Cells inside the polygon the GP was trained on, the mean normalised over them as
+        height and colour; that polygon's outline and the viewpoints as markers. Rendered
+        offscreen, cached per revision and parameters; the ETag names both.
+      parameters:
+        - {name: If-None-Match, in: header, schema: {type: string}}
+      responses:
+        '200':
+          description: The picture of the current revision.
+          headers:
+            ETag: {$ref: '#/components/headers/ETag'}
+            X-Revision: {$ref: '#/components/headers/Revision'}
+          content:
+            image/png: {schema: {type: string, contentMediaType: image/png}}
+        '304': {$ref: '#/components/responses/NotModified'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '409': {$ref: '#/components/responses/Conflict'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
+  /v1/sessions/{id}/render/map.png:
+    parameters:
+      - $ref: '#/components/parameters/SessionId'
+      - {name: width, in: query, schema: {type: integer, minimum: 16, maximum: 4096, default: 800}}
+      - {name: height, in: query, schema: {type: integer, minimum: 16, maximum: 4096, default: 800}}
+    get:
+      tags: [renders]
+      operationId: renderMap
+      summary: The session's map from above, north up (PNG).
+      description: >-
+        The occupancy grid in grey (map_server's: white free, black occupied, 205
+        unknown), the polygon map's outline, the trajectory and its nodes, the viewpoints,
+        the goals of the session's last plan in the order it issued them (numbered, with
+        arrows; none before the first plan since sceamd started, as the journal keeps goal
+        ids, not positions), the robot and a scale bar in metres. Cached per revision, last
+        plan and size; the ETag names all three.
+      parameters:
+        - {name: If-None-Match, in: header, schema: {type: string}}
+      responses:
+        '200':
+          description: The picture of the current revision.
+          headers:
+            ETag: {$ref: '#/components/headers/ETag'}
+            X-Revision: {$ref: '#/components/headers/Revision'}
+          content:
+            image/png: {schema: {type: string, contentMediaType: image/png}}
+        '304': {$ref: '#/components/responses/NotModified'}
+        '400': {$ref: '#/components/responses/BadRequest'}
+        '401': {$ref: '#/components/responses/Unauthorized'}
+        '404': {$ref: '#/components/responses/NotFound'}
+        '422': {$ref: '#/components/responses/Unprocessable'}
   /healthz:
     get:
       tags: [system]

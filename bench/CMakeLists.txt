@@ -14,3 +14,6 @@ target_compile_definitions(decision_benchmark PRIVATE SCEAM_SHARED_DIR="${SCEAM_
 
 add_executable(sim_benchmark sim_benchmark.cpp)
 target_link_libraries(sim_benchmark PRIVATE sceam::core benchmark::benchmark)
+
+add_executable(render_benchmark render_benchmark.cpp)
+target_link_libraries(render_benchmark PRIVATE sceam::core benchmark::benchmark)

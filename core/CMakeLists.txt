@@ -49,6 +49,14 @@ add_library(sceam_core
   src/mapping/odometry_drift.cpp
   src/mapping/polygon_map.cpp
   src/mapping/trajectory.cpp
+  src/render/bar_chart.cpp
+  src/render/bitmap_font.cpp
+  src/render/colormap.cpp
+  src/render/draw_list.cpp
+  src/render/map_view.cpp
+  src/render/mesh_view.cpp
+  src/render/offscreen_renderer.cpp
+  src/render/png_encoder.cpp
   src/polygon/douglas_peucker.cpp
   src/polygon/polygon_ops.cpp
   src/polygon/polygon_preparation.cpp
@@ -95,3 +103,8 @@ target_link_libraries(sceam_core PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_REGISTRAT
 set_source_files_properties(src/scan_matching/icp_scan_matcher.cpp PROPERTIES
   # -Wno-array-bounds: GCC 12 false positive inside PCL's SVD headers.
   COMPILE_OPTIONS "-march=x86-64;-mtune=generic;-Wno-array-bounds")
+# OSMesa (software OpenGL, no display needed) is included by render/offscreen_renderer.cpp
+# alone.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+target_link_libraries(sceam_core PRIVATE PkgConfig::OSMESA)

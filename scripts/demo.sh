@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine and runs the main job: builds sceam, starts sceamd
-# with its embedded defaults (127.0.0.1:8080, ./data), gives one session a bundled
-# floor plan (viewpoints and mesh at once) and replays a bundled laser log into another
-# over REST, then leaves the daemon running for the browser.
+# with its embedded defaults (127.0.0.1:8080, ./data), lets the simulated robot explore
+# the bundled nine-room house through it over REST (scans, plans, goal results, until
+# done), then leaves the daemon running for the browser.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -18,23 +18,21 @@ for _ in $(seq 1 50); do
   sleep 0.2
 done
 
-plan_session=$(curl -fsS -X POST "$url/v1/sessions" -H 'Content-Type: application/json' -d '{}' |
-  /usr/bin/python3 -c 'import json, sys; print(json.load(sys.stdin)["id"])')
-curl -fsS -X PUT "$url/v1/sessions/$plan_session/floorplan" -H 'Content-Type: application/json' \
-  --data-binary @examples/plans/house_nine_rooms.json >/dev/null
-echo "floor plan session $plan_session: viewpoints"
-curl -fsS "$url/v1/sessions/$plan_session/viewpoints"
-echo
-log_session=$(/usr/bin/python3 scripts/replay_carmen.py "$url" examples/aces-corrected.log)
-echo "laser log session $log_session:"
-curl -fsS "$url/v1/sessions/$log_session"
-echo
+echo "The simulated robot explores examples/plans/house_nine_rooms.json through sceamd..."
+build/bin/sceam-sim run --server "$url" --plan examples/plans/house_nine_rooms.json --seed 1 --out demo-run
+session=$(curl -fsS "$url/v1/sessions" | /usr/bin/python3 -c '
+import json, sys
+sessions = json.load(sys.stdin)["sessions"]
+print(max(sessions, key=lambda s: s["created_at"])["id"])')
 cat <<MESSAGE
 
-sceamd is running at $url/ (Ctrl-C stops it). Try:
+sceamd is running at $url/ (Ctrl-C stops it); the run's files are in demo-run/.
+Open http://127.0.0.1:8080/ in a browser, or try:
   curl $url/v1/sessions
-  curl $url/v1/sessions/$plan_session/mesh?format=ply -o mesh.ply
-  curl "$url/v1/sessions/$log_session/occupancy?format=png" -o aces.png
-  curl $url/v1/sessions/$log_session/polygon
+  curl $url/v1/sessions/$session/trajectory
+  curl "$url/v1/sessions/$session/occupancy?format=png" -o house.png
+  curl "$url/v1/sessions/$session/mesh?format=ply" -o mesh.ply
+  curl -N $url/v1/sessions/$session/events          # live events of the next run's plans
+  curl $url/v1/sessions/$session/export -o run.jsonl # attach to a bug report
 MESSAGE
 wait $daemon

@@ -30,6 +30,8 @@ runtime_packages=(
   libpcl-octree1.13
   libpcl-search1.13
   libflann1.9
+  # Offscreen rendering of meshes and maps (no display needed).
+  libosmesa6
 )
 
 build_packages=(
@@ -39,6 +41,9 @@ build_packages=(
   pkg-config
   git
   clang-format
+  # clang and its libFuzzer runtime build the fuzz targets (scripts/fuzz.sh).
+  clang
+  libclang-rt-14-dev
   libeigen3-dev
   libcgal-dev
   libboost-dev
@@ -53,6 +58,7 @@ build_packages=(
   libspdlog-dev
   libsqlite3-dev
   libpng-dev
+  libosmesa6-dev
   libgtest-dev
   libgmock-dev
   libbenchmark-dev
@@ -63,6 +69,9 @@ build_packages=(
   python3-pil
   python3-jsonschema
   python3-yaml
+  # The browser test drives headless Chromium (playwright-core comes from npm).
+  chromium
+  chromium-driver
 )
 
 if [[ $mode == runtime ]]; then

@@ -16,6 +16,8 @@ add_library(sceam_server
   src/base64.cpp
   src/bearer_auth.cpp
   src/daemon.cpp
+  src/decision_routes.cpp
+  src/event_streams.cpp
   src/event_log.cpp
   src/floor_plan_decoder.cpp
   src/geometry_codec.cpp
@@ -25,18 +27,25 @@ add_library(sceam_server
   src/mesh_codec.cpp
   src/metrics.cpp
   src/option_visitors.cpp
+  src/render_cache.cpp
+  src/render_routes.cpp
+  src/plan_codec.cpp
   src/request_context.cpp
   src/response_codec.cpp
   src/route_table.cpp
   src/scan_codec.cpp
   src/session.cpp
   src/session_config.cpp
+  src/session_decisions.cpp
+  src/session_events.cpp
   src/session_journal.cpp
   src/session_queries.cpp
   src/session_routes.cpp
   src/session_store.cpp
   src/sqlite_connection.cpp
   src/system_routes.cpp
+  src/transfer_routes.cpp
+  src/session_transfer.cpp
   src/viewpoint_cache.cpp
   "${SCEAM_OPENAPI_CPP}"
 )

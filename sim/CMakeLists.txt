@@ -4,6 +4,7 @@ add_executable(sceam-sim
   viewpoints_command.cpp
   replay_command.cpp
   run_command.cpp
+  run_renders.cpp
   bench_command.cpp
   make_house_command.cpp
   experiment_inputs.cpp
@@ -14,15 +15,18 @@ target_link_libraries(sceam-sim PRIVATE sceam::core nlohmann_json::nlohmann_json
 # The experiment machinery of run and bench (no command line, no plan files), linked by
 # sceam-sim and by tests/sim.
 add_library(sceam_sim_experiments STATIC
+  bench_charts.cpp
   bench_runner.cpp
   bench_summary.cpp
   experiment.cpp
   house_json.cpp
+  http_exploration_service.cpp
   metrics_json.cpp
   progress_bar.cpp
   run_outputs.cpp
   timed_exploration_service.cpp
 )
 target_include_directories(sceam_sim_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sceam_sim_experiments PUBLIC sceam::core nlohmann_json::nlohmann_json)
+# The REST client shares the daemon's codecs, so both ends agree on every value's form.
+target_link_libraries(sceam_sim_experiments PUBLIC sceam::core sceam::server nlohmann_json::nlohmann_json)
 target_link_libraries(sceam-sim PRIVATE sceam_sim_experiments)

@@ -3,6 +3,7 @@
 #include <memory>
 #include <sstream>
 
+#include "bench_charts.hpp"
 #include "bench_runner.hpp"
 #include "bench_summary.hpp"
 #include "commands.hpp"
@@ -78,6 +79,9 @@ void WriteOutputs(const std::string& out, const std::string& markdown,
     const Result<Valid> written = WriteTextFile((std::filesystem::path(out) / name).string(), text);
     if (!written) Fail(written.error().ToString());
   }
+  if (const Result<Valid> charts = WriteBenchCharts(out, results, strategies); !charts) {
+    Fail(charts.error().ToString());
+  }
 }
 
 void RunBenchCommand(const BenchArguments& arguments) {
@@ -125,7 +129,7 @@ void AddBenchCommand(CLI::App& app) {
   command->add_option("--jobs", arguments->jobs, "Parallel runs")->check(CLI::Range(1, 64));
   command->add_option("--seed", arguments->seed, "Seed of the first run");
   command->add_option("--out", arguments->out,
-                      "Directory for summary.md, summary.csv, runs.csv, runs.jsonl");
+                      "Directory for summary.md, summary.csv, runs.csv, runs.jsonl, charts/*.png");
   command->add_option("--houses", arguments->houses, "Also this many generated houses")
       ->check(CLI::Range(0, 1000));
   command->add_option("--house-rooms", arguments->house_rooms, "Rooms of each generated house")

@@ -3,8 +3,10 @@
 
 #include "commands.hpp"
 #include "experiment_inputs.hpp"
+#include "http_exploration_service.hpp"
 #include "metrics_json.hpp"
 #include "run_outputs.hpp"
+#include "run_renders.hpp"
 #include "sim_arguments.hpp"
 
 namespace sceam::sim {
@@ -15,6 +17,8 @@ struct RunArguments {
   std::string strategy = "sceam";
   std::uint64_t seed = 1;
   std::string out;
+  std::string server;  // empty: in process
+  std::string token;
   SimArguments sim;
 };
 
@@ -31,6 +35,12 @@ void RunRun(const RunArguments& arguments) {
   ExperimentSettings settings = SettingsFrom(arguments.sim);
   settings.strategy = *strategy;
   settings.seed = arguments.seed;
+  if (!arguments.server.empty()) {
+    settings.make_service =
+        HttpServiceFactory(arguments.server, arguments.token,
+                           "sceam-sim " + plan->name + " " + arguments.strategy + " seed " +
+                               std::to_string(arguments.seed));
+  }
   if (const Result<Valid> start = ValidateStart(*plan, settings); !start) {
     Fail(start.error().ToString());
   }
@@ -38,6 +48,8 @@ void RunRun(const RunArguments& arguments) {
   if (!arguments.out.empty()) {
     const Result<Valid> written = WriteRunOutputs(arguments.out, *plan, result);
     if (!written) Fail(written.error().ToString());
+    const Result<Valid> rendered = WriteRunRenders(arguments.out, result);
+    if (!rendered) Fail(rendered.error().ToString());
   }
   nlohmann::json summary = ExperimentToJson(*plan, result);
   summary.erase("goals");
@@ -45,6 +57,8 @@ void RunRun(const RunArguments& arguments) {
   summary.erase("truth");
   summary["wall_clock"].erase("decision_ms");
   std::cout << summary.dump() << "\n";
+  // Over REST a refused call is the daemon's or the network's failure, not the robot's.
+  if (result.record.stop == StopReason::kServiceError) Fail(result.record.stop_message);
 }
 
 }  // namespace
@@ -61,6 +75,11 @@ void AddRunCommand(CLI::App& app) {
   command->add_option("--seed", arguments->seed, "Seed of the sensor noise, drift and sampling");
   command->add_option("--out", arguments->out,
                       "Directory for metrics.json, trajectory.csv, map.pgm/yaml, polygons.geojson");
+  command->add_option("--server", arguments->server,
+                      "Explore through a live sceamd at this URL (http://127.0.0.1:8080) instead "
+                      "of in process; same seed, same maps and goals");
+  command->add_option("--token", arguments->token, "Bearer token of the daemon")
+      ->envname("SCEAM_TOKEN");
   AddSimArguments(*command, arguments->sim);
   command->callback([arguments] { RunRun(*arguments); });
 }

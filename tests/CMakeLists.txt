@@ -27,6 +27,11 @@ add_executable(core_tests
   core/peaks/prominence_peaks_test.cpp
   core/polygon/douglas_peucker_test.cpp
   core/polygon/polygon_preparation_test.cpp
+  core/render/bar_chart_test.cpp
+  core/render/bitmap_font_test.cpp
+  core/render/colormap_test.cpp
+  core/render/map_view_test.cpp
+  core/render/mesh_view_test.cpp
   core/grid/occupancy_grid_synthetic_test.cpp
   core/grid/occupancy_grid_test.cpp
   core/grid/ray_casting_test.cpp
@@ -70,6 +75,7 @@ add_test(NAME viewpoints_cli
 
 # The simulator's experiment machinery (sim/), apart from its command line.
 add_executable(sim_tests
+  sim/bench_charts_test.cpp
   sim/bench_summary_test.cpp
   sim/experiment_test.cpp
   sim/house_json_test.cpp
@@ -79,12 +85,32 @@ gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
 # API tests: the real sceamd on 127.0.0.1 with an ephemeral port and a temporary data dir,
 # every response checked against api/openapi.yaml (Debian's python3: jsonschema, yaml).
-foreach(api_test sessions floorplans scans concurrency durability limits_and_auth)
+foreach(api_test sessions floorplans scans concurrency durability limits_and_auth plans events
+                 export_import simulator_over_rest bad_input security disk_full)
   add_test(NAME api_${api_test}
            COMMAND /usr/bin/python3 -B run_api_tests.py test_${api_test}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/api)
-  set_tests_properties(api_${api_test} PROPERTIES TIMEOUT 600 ENVIRONMENT
-    "SCEAMD=$<TARGET_FILE:sceamd>;SCEAM_OPENAPI=${CMAKE_SOURCE_DIR}/api/openapi.yaml;SCEAM_SHARED_DIR=${SCEAM_SHARED_DIR}")
+  set_tests_properties(api_${api_test} PROPERTIES TIMEOUT 900 ENVIRONMENT
+    "SCEAMD=$<TARGET_FILE:sceamd>;SCEAM_SIM=$<TARGET_FILE:sceam-sim>;SCEAM_OPENAPI=${CMAKE_SOURCE_DIR}/api/openapi.yaml;SCEAM_SHARED_DIR=${SCEAM_SHARED_DIR}")
 endforeach()
+
+# Dockerfile, docker-compose.yml and scripts/demo.sh without a Docker engine: every path,
+# port, user and flag they name exists and the binaries accept it.
+add_test(NAME deployment_files
+         COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/deploy/check_deployment.py
+                 ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin)
+# Renders: the real sceamd's PNGs decoded with PIL (python3-pil).
+add_test(NAME api_renders
+         COMMAND /usr/bin/python3 -B run_api_tests.py test_renders
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/api)
+set_tests_properties(api_renders PROPERTIES TIMEOUT 900 ENVIRONMENT
+  "SCEAMD=$<TARGET_FILE:sceamd>;SCEAM_OPENAPI=${CMAKE_SOURCE_DIR}/api/openapi.yaml;SCEAM_SHARED_DIR=${SCEAM_SHARED_DIR}")
+# The page in web_static/ in headless Chromium against a live sceamd; screenshots are left
+# in the build tree's web-test/.
+add_test(NAME web_page
+         COMMAND /usr/bin/python3 -B ${CMAKE_CURRENT_SOURCE_DIR}/web/page_test.py
+                 ${CMAKE_BINARY_DIR}/web-test)
+set_tests_properties(web_page PROPERTIES TIMEOUT 900 ENVIRONMENT
+  "SCEAMD=$<TARGET_FILE:sceamd>;SCEAM_OPENAPI=${CMAKE_SOURCE_DIR}/api/openapi.yaml;SCEAM_SHARED_DIR=${SCEAM_SHARED_DIR}")
 add_test(NAME simulator_cli
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/simulator_cli_test.sh ${CMAKE_BINARY_DIR}/bin)

@@ -46,6 +46,15 @@ void AddFlags(CLI::App& app, sceam::server::DaemonOptions& options, std::string&
                  "HTTP worker threads; every open keep-alive connection holds one")
       ->capture_default_str()
       ->check(CLI::Range(2, 1024));
+  app.add_option("--max-streams", options.max_streams,
+                 "Most event streams open at once (503 beyond); the worker pool is grown to "
+                 "this plus 8 so that streams never starve other requests")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  app.add_option("--stream-heartbeat-s", options.stream_heartbeat_s,
+                 "Seconds between keep-alive comments on an idle event stream")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 300));
   app.add_option("--max-body-mb", options.max_body_mb,
                  "Largest request body in MiB, chunked or not (413 beyond)")
       ->capture_default_str()
@@ -71,6 +80,10 @@ void AddFlags(CLI::App& app, sceam::server::DaemonOptions& options, std::string&
   app.add_flag("--print-config", print_config,
                "Print the effective daemon settings and a session's default config as JSON, "
                "then exit");
+}
+
+bool IsLoopback(const std::string& address) {
+  return address == "localhost" || address == "::1" || address.starts_with("127.");
 }
 
 // Waits for SIGINT or SIGTERM on its own thread (blocked in every other thread), then
@@ -119,6 +132,9 @@ int main(int argc, char** argv) {
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
   std::signal(SIGPIPE, SIG_IGN);
+  // Past a file-size limit a write fails with EFBIG, which SQLite reports like a full disk
+  // (a 503); the default action would kill the daemon instead.
+  std::signal(SIGXFSZ, SIG_IGN);
 
   auto logger =
       std::make_shared<spdlog::logger>("sceamd", std::make_shared<spdlog::sinks::stderr_sink_mt>());
@@ -132,6 +148,12 @@ int main(int argc, char** argv) {
     daemon.Restore();
     const int port = daemon.Bind();
     StopOnSignal(daemon, log);
+    if (options.token.empty() && !IsLoopback(options.bind)) {
+      log.Warn(
+          "listening beyond loopback without a token: anyone who reaches this address "
+          "can change and delete sessions; set --token or SCEAM_TOKEN",
+          {{"bind", options.bind}});
+    }
     log.Info("listening", {{"url", "http://" + options.bind + ":" + std::to_string(port) + "/"},
                            {"threads", options.threads},
                            {"auth", options.token.empty() ? "off" : "bearer"}});

@@ -7,6 +7,7 @@
 
 #include "sceam/server/httplib.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "sceam/server/api_routes.hpp"
@@ -50,6 +51,8 @@ nlohmann::json DaemonOptions::ToJson() const {
           {"token", token.empty() ? "" : "(set)"},
           {"protect_reads", protect_reads},
           {"threads", threads},
+          {"max_streams", max_streams},
+          {"stream_heartbeat_s", stream_heartbeat_s},
           {"max_body_mb", max_body_mb},
           {"max_sessions", max_sessions},
           {"max_grid_cells", max_grid_cells},
@@ -65,6 +68,7 @@ struct Daemon::State {
   Metrics metrics;
   std::unique_ptr<SessionStore> store;
   std::unique_ptr<BearerAuth> auth;
+  std::unique_ptr<EventStreams> streams;
   std::unique_ptr<ApiServices> services;
   std::unique_ptr<RouteTable> routes;
   httplib::Server server;
@@ -105,13 +109,19 @@ int Daemon::Bind() {
   state.auth = std::make_unique<BearerAuth>(options_.token, options_.protect_reads);
   state.services = std::make_unique<ApiServices>(
       ApiServices{*state.store, state.metrics, options_.max_grid_cells, options_.web_root});
+  state.streams = std::make_unique<EventStreams>(static_cast<std::size_t>(options_.max_streams));
+  state.services->streams = state.streams.get();
+  state.services->stream_heartbeat = std::chrono::seconds(options_.stream_heartbeat_s);
   state.routes = std::make_unique<RouteTable>(state.metrics, *state.auth, log_, max_body_bytes);
   AddSystemRoutes(*state.routes, *state.services);
   AddSessionRoutes(*state.routes, *state.services);
   AddMapRoutes(*state.routes, *state.services);
+  AddRenderRoutes(*state.routes, *state.services);
+  AddDecisionRoutes(*state.routes, *state.services);
+  AddTransferRoutes(*state.routes, *state.services);
 
   httplib::Server& server = state.server;
-  const int threads = options_.threads;
+  const int threads = std::max(options_.threads, options_.max_streams + kWorkersBesideStreams);
   server.new_task_queue = [threads] {
     return new httplib::ThreadPool(static_cast<std::size_t>(threads));
   };
@@ -146,6 +156,13 @@ int Daemon::Bind() {
 
 bool Daemon::Run() { return state_->server.listen_after_bind(); }
 
-void Daemon::Stop() { state_->server.stop(); }
+void Daemon::Stop() {
+  // Open streams wait for events; they must return before the pool can be joined.
+  if (state_->streams) state_->streams->Stop();
+  if (state_->store) {
+    for (const auto& session : state_->store->List()) session->events().Close();
+  }
+  state_->server.stop();
+}
 
 }  // namespace sceam::server

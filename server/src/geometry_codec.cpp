@@ -1,5 +1,9 @@
 #include "sceam/server/geometry_codec.hpp"
 
+#include <cmath>
+
+#include "sceam/server/api_error.hpp"
+
 namespace sceam::server {
 namespace {
 
@@ -27,8 +31,15 @@ nlohmann::json EncodePose(const Pose2& pose) {
 
 Pose2 DecodePose(const JsonReader& reader) {
   reader.OnlyKeys({"x", "y", "theta"});
-  return {reader.Required("x").Number(), reader.Required("y").Number(),
-          reader.Required("theta").Number()};
+  const JsonReader theta = reader.Required("theta");
+  const Pose2 pose{reader.Required("x").Number(), reader.Required("y").Number(), theta.Number()};
+  // Unwrapped odometry may count many turns; the bound keeps the heading's precision far
+  // below a microradian (near 1e16 rad the spacing of doubles exceeds a whole turn).
+  constexpr double kMaxThetaRad = 1e6;
+  if (!(std::abs(pose.theta) <= kMaxThetaRad)) {
+    throw ApiError::Unprocessable(theta.path(), "|theta| must not exceed 1e6 rad");
+  }
+  return pose;
 }
 
 nlohmann::json EncodePoint(const Point2& point) { return {point.x(), point.y()}; }

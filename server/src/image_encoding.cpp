@@ -1,18 +1,14 @@
 #include "sceam/server/image_encoding.hpp"
 
-#include <png.h>
 #include <zlib.h>
 
 #include <cstdint>
 #include <stdexcept>
 
+#include "sceam/render/png_encoder.hpp"
+
 namespace sceam::server {
 namespace {
-
-void AppendToString(png_structp png, png_bytep data, png_size_t length) {
-  auto* out = static_cast<std::string*>(png_get_io_ptr(png));
-  out->append(reinterpret_cast<const char*>(data), length);
-}
 
 void Put16(std::string& out, std::uint16_t value) {
   out += static_cast<char>(value & 0xFF);
@@ -26,40 +22,16 @@ void Put32(std::string& out, std::uint32_t value) {
 
 }  // namespace
 
-std::string EncodePng(const GreyImage& image) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
-  if (info == nullptr) {
-    png_destroy_write_struct(&png, nullptr);
-    throw std::runtime_error("png: out of memory");
-  }
-  std::string out;
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    throw std::runtime_error("png: encoding failed");
-  }
-  png_set_write_fn(png, &out, AppendToString, nullptr);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 6);
-  png_write_info(png, info);
-  for (int row = 0; row < image.height; ++row) {
-    png_write_row(
-        png,
-        const_cast<png_bytep>(
-            &image.pixels[static_cast<std::size_t>(row) * static_cast<std::size_t>(image.width)]));
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return out;
-}
+std::string EncodePng(const GreyImage& image) { return sceam::EncodePng(image); }
 
 std::string EncodeZip(const std::vector<std::pair<std::string, std::string>>& files) {
   // PKWARE APPNOTE 6.3: local header + data per file, then the central directory.
   std::string out;
   std::string directory;
-  for (const auto& [name, data] : files) {
+  // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+  for (const auto& file : files) {
+    const std::string& name = file.first;
+    const std::string& data = file.second;
     const auto crc = static_cast<std::uint32_t>(
         crc32(0L, reinterpret_cast<const Bytef*>(data.data()), static_cast<uInt>(data.size())));
     const auto size = static_cast<std::uint32_t>(data.size());

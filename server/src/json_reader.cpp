@@ -51,6 +51,9 @@ nlohmann::json ParseJsonBody(std::string_view body, const std::string& field,
     return nlohmann::json::parse(body);
   } catch (const nlohmann::json::parse_error& error) {
     throw ApiError::BadRequest(field, std::string("malformed JSON: ") + error.what());
+  } catch (const nlohmann::json::out_of_range& error) {
+    // A number beyond double's range (1e400) is well-formed JSON that we cannot hold.
+    throw ApiError::BadRequest(field, std::string("unreadable JSON: ") + error.what());
   }
 }
 

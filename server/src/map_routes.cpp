@@ -7,6 +7,7 @@
 #include "sceam/server/api_routes.hpp"
 #include "sceam/server/image_encoding.hpp"
 #include "sceam/server/mesh_codec.hpp"
+#include "sceam/server/plan_codec.hpp"
 #include "sceam/server/response_codec.hpp"
 
 namespace sceam::server {
@@ -58,6 +59,35 @@ void SendOccupancy(RequestContext& context, Session& session, const std::string&
   }
 }
 
+// ?strategy= names one of the presets; empty takes the session's.
+std::optional<StrategyPreset> StrategyParam(const RequestContext& context) {
+  const std::string name = context.request().get_param_value("strategy");
+  if (name.empty()) return std::nullopt;
+  const std::optional<StrategyPreset> preset = ParseStrategyName(name);
+  if (!preset) {
+    throw ApiError::BadRequest("strategy", "'" + name +
+                                               "' is not one of: sceam, isceam, nearest_frontier, "
+                                               "information_greedy, hybrid25, hybrid50, hybrid75");
+  }
+  return preset;
+}
+
+nlohmann::json EncodeUnvisited(const UnvisitedView& view) {
+  nlohmann::json viewpoints = nlohmann::json::array();
+  for (const Point2& point : view.remaining)
+    viewpoints.push_back({{"x", point.x()}, {"y", point.y()}});
+  nlohmann::json candidates = nlohmann::json::array();
+  for (const Point2& point : view.candidates) candidates.push_back({point.x(), point.y()});
+  return {{"revision", view.revision},
+          {"strategy", view.strategy},
+          {"viewpoints", std::move(viewpoints)},
+          {"candidates", std::move(candidates)},
+          {"search_radius_m", view.search_radius_m},
+          {"done", view.done},
+          {"status", view.status},
+          {"plan_id", view.plan_id ? nlohmann::json(*view.plan_id) : nlohmann::json()}};
+}
+
 }  // namespace
 
 void AddMapRoutes(RouteTable& routes, ApiServices& services) {
@@ -81,6 +111,11 @@ void AddMapRoutes(RouteTable& routes, ApiServices& services) {
 
   routes.Add("GET", "/v1/sessions/{id}/viewpoints", Access::kRead, [&](RequestContext& context) {
     const auto session = store.Find(context.PathParam(1));
+    if (context.request().has_param("strategy")) {
+      // The unvisited set depends on the strategy's memory too: no ETag.
+      context.Json(200, EncodeUnvisited(session->Unvisited(StrategyParam(context))));
+      return;
+    }
     if (context.NotModified("viewpoints-r" + std::to_string(session->Revision()))) return;
     const ViewpointView view = session->Viewpoints();
     context.NotModified("viewpoints-r" + std::to_string(view.revision));
@@ -89,13 +124,14 @@ void AddMapRoutes(RouteTable& routes, ApiServices& services) {
 
   routes.Add("GET", "/v1/sessions/{id}/mesh", Access::kRead, [&](RequestContext& context) {
     const auto session = store.Find(context.PathParam(1));
-    const std::string layer = context.QueryChoice("layer", {"visibility"}, "visibility");
+    const std::string layer =
+        context.QueryChoice("layer", {"visibility", "informative", "combined"}, "visibility");
     const std::string format = context.QueryChoice("format", {"json", "bin", "ply"}, "json");
     const std::string tag = "mesh-" + layer + "-" + format + "-r";
     if (context.NotModified(tag + std::to_string(session->Revision()))) return;
-    const ViewpointView view = session->Viewpoints();
+    const MeshLayerView view = session->MeshLayer(layer);
     context.NotModified(tag + std::to_string(view.revision));
-    const Mesh& mesh = view.result->mesh;
+    const Mesh& mesh = *view.mesh;
     EncodedMesh encoded = format == "json"  ? EncodeMeshJson(mesh, layer, view.revision)
                           : format == "bin" ? EncodeMeshBinary(mesh, layer, view.revision)
                                             : EncodeMeshPly(mesh, layer, view.revision);

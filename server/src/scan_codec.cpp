@@ -1,12 +1,15 @@
 #include "sceam/server/scan_codec.hpp"
 
 #include <cmath>
+#include <numbers>
 
 #include "sceam/server/api_error.hpp"
 #include "sceam/server/geometry_codec.hpp"
 
 namespace sceam::server {
 namespace {
+
+constexpr double kMaxScanAngleRad = 2.0 * std::numbers::pi;
 
 std::vector<float> DecodeBeams(const JsonReader& array, bool allow_null) {
   const std::size_t n = array.ArraySize();
@@ -53,6 +56,15 @@ ScanRequest DecodeScan(const JsonReader& scan, const ScanLimits& limits) {
   laser.stamp_s = scan.Has("stamp") ? scan.Required("stamp").Number() : 0.0;
   laser.angle_min_rad = scan.Required("angle_min").Number();
   laser.angle_increment_rad = scan.Required("angle_increment").Number();
+  // Core only asks for finite angles; at 1e300 rad every beam rounds to one direction, and
+  // an increment above a turn makes angle_max infinite, which core would blame on
+  // angle_min.
+  if (!(std::abs(laser.angle_min_rad) <= kMaxScanAngleRad)) {
+    throw ApiError::Unprocessable(scan.ChildPath("angle_min"), "must lie in [-2 pi, 2 pi]");
+  }
+  if (!(laser.angle_increment_rad <= kMaxScanAngleRad)) {
+    throw ApiError::Unprocessable(scan.ChildPath("angle_increment"), "must not exceed 2 pi");
+  }
   laser.range_min_m = scan.Required("range_min").Number();
   laser.range_max_m = scan.Required("range_max").Number();
   laser.ranges = DecodeBeams(scan.Required("ranges"), true);

@@ -53,15 +53,42 @@ void Session::ResetLocked() {
   floor_plan_.reset();
   floor_plans_ = 0;
   scan_polygons_.reset();
+  strategy_state_ = StrategyState{};
+  ++state_version_;
+  plans_ = 0;
+  last_plan_.reset();
 }
 
 void Session::Close() {
-  std::lock_guard lock(mutex_);
-  closed_ = true;
+  {
+    std::lock_guard lock(mutex_);
+    closed_ = true;
+  }
+  events_.Close();
+}
+
+void Session::JournalLocked(JournalEntry entry) {
+  const auto start = Clock::now();
+  try {
+    journal_.Append(info_.id, {&entry, 1});
+  } catch (const std::exception& error) {
+    // A full disk or a failing device: nothing was applied yet, so the client may retry.
+    throw ApiError::Unavailable(std::string("the change could not be stored: ") + error.what());
+  }
+  metrics_.ObserveStage("journal_commit", SecondsSince(start));
+}
+
+void Session::PublishRevisionLocked(const char* cause) {
+  events_.Publish("revision", {{"revision", RevisionLocked()},
+                               {"cause", cause},
+                               {"scan_count", mapper_->scan_count()},
+                               {"map_source", ToString(SourceLocked())}});
 }
 
 void Session::RequireOpenLocked() const {
-  if (closed_) throw ApiError::NotFound("session '" + info_.id + "' was deleted");
+  if (closed_) {
+    throw ApiError(404, "not-found", "Not found", "session '" + info_.id + "' was deleted", "id");
+  }
 }
 
 void Session::ApplyFloorPlanLocked(MultiPolygon regions) {
@@ -95,6 +122,23 @@ std::size_t Session::ReplayLocked() {
       ApplyFloorPlanLocked(DecodeMultiPolygon(payload.at("geometry")));
       return;
     }
+    if (entry.kind == JournalEntry::Kind::kPlan) {
+      // The recorded memory, not a new decision: replaying is as fast as reading. The
+      // decision united the queued keyframes; so does its replay.
+      if (mapper_->scan_count() > 0) mapper_->Polygons();
+      const nlohmann::json outcome = nlohmann::json::from_msgpack(entry.outcome);
+      strategy_state_ = DecodeStrategyState(JsonReader(outcome.at("state"), "journal.state"));
+      ++state_version_;
+      plans_ = payload.at("plan_id").get<std::uint64_t>();
+      return;
+    }
+    if (entry.kind == JournalEntry::Kind::kGoalResult) {
+      ApplyGoalResult(strategy_state_, DecodeStoredGoalResult(JsonReader(payload, "journal")));
+      ++state_version_;
+      const nlohmann::json outcome = nlohmann::json::from_msgpack(entry.outcome);
+      if (EncodeStrategyState(strategy_state_) != outcome.at("state")) ++mismatches;
+      return;
+    }
     const ScanRequest request = DecodeScan(JsonReader(payload, "journal"), config_.mapping.limits);
     const Result<ScanOutcome> outcome = ApplyScanLocked(request.input);
     if (!outcome || EncodeOutcome(*outcome) != nlohmann::json::from_msgpack(entry.outcome)) {
@@ -113,12 +157,11 @@ FloorPlanResult Session::PutFloorPlan(FloorPlanUpload upload) {
   entry.payload =
       Pack({{"format", upload.format}, {"geometry", EncodeMultiPolygon(upload.regions)}});
   entry.outcome = Pack({{"revision", RevisionLocked() + 1}});
-  const auto start = Clock::now();
-  journal_.Append(info_.id, {&entry, 1});
-  metrics_.ObserveStage("journal_commit", SecondsSince(start));
+  JournalLocked(std::move(entry));
   FloorPlanResult result{RevisionLocked() + 1,        upload.format,        upload.regions.size(),
                          VertexCount(upload.regions), Area(upload.regions), Bounds(upload.regions)};
   ApplyFloorPlanLocked(std::move(upload.regions));
+  PublishRevisionLocked("floor_plan");
   return result;
 }
 
@@ -177,6 +220,7 @@ ScanBatchResult Session::AddScans(std::vector<ScanRequest> scans) {
     }
     metrics_.ObserveStage("journal_commit", SecondsSince(start));
     metrics_.AddScansIngested(entries.size());
+    PublishRevisionLocked("scans");
   }
   return {std::move(acks), entries.size(), RevisionLocked()};
 }

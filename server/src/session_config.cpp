@@ -4,14 +4,37 @@
 
 #include "sceam/server/mapping_option_fields.hpp"
 #include "sceam/server/option_visitors.hpp"
+#include "sceam/server/strategy_option_fields.hpp"
 #include "sceam/server/viewpoint_option_fields.hpp"
 
 namespace sceam::server {
 
 template <typename V>
+void VisitFields(V& v, ExplorationConfig& config) {
+  v.Choice("strategy", config.strategy, kStrategyPresets);
+  v.Object("memory", config.memory);
+  v.Object("completion", config.completion);
+  v.Object("isceam", config.isceam);
+  v.Object("frontier", config.frontier);
+  v.Object("goals", config.goals);
+}
+
+template <typename V>
 void VisitFields(V& v, SessionConfig& config) {
   v.Object("viewpoints", config.viewpoints);
   v.Object("mapping", config.mapping);
+  v.Object("exploration", config.exploration);
+}
+
+StrategyOptions SessionConfig::Strategy() const {
+  StrategyOptions options;
+  options.viewpoints = viewpoints;
+  options.memory = exploration.memory;
+  options.completion = exploration.completion;
+  options.isceam = exploration.isceam;
+  options.frontier = exploration.frontier;
+  options.goals = exploration.goals;
+  return options;
 }
 
 namespace {
@@ -33,6 +56,11 @@ void CheckConsistency(const SessionConfig& config, const std::string& path) {
   }
   if (grid.min_log_odds >= grid.max_log_odds) {
     throw ApiError::Unprocessable(field("mapping.grid.min_log_odds"), "must be below max_log_odds");
+  }
+  const InformativeMeshOptions& informative = config.exploration.isceam.informative;
+  if (informative.p_low >= informative.p_high) {
+    throw ApiError::Unprocessable(field("exploration.isceam.informative.p_low"),
+                                  "must be below p_high");
   }
 }
 

@@ -25,12 +25,24 @@ CREATE INDEX IF NOT EXISTS entries_by_session ON entries (session_id, ordinal);
 )sql";
 
 const char* KindName(JournalEntry::Kind kind) {
-  return kind == JournalEntry::Kind::kFloorPlan ? "floorplan" : "scan";
+  switch (kind) {
+    case JournalEntry::Kind::kFloorPlan:
+      return "floorplan";
+    case JournalEntry::Kind::kScan:
+      return "scan";
+    case JournalEntry::Kind::kPlan:
+      return "plan";
+    case JournalEntry::Kind::kGoalResult:
+      return "goal_result";
+  }
+  return "scan";
 }
 
 JournalEntry::Kind KindFromName(const std::string& name) {
   if (name == "floorplan") return JournalEntry::Kind::kFloorPlan;
   if (name == "scan") return JournalEntry::Kind::kScan;
+  if (name == "plan") return JournalEntry::Kind::kPlan;
+  if (name == "goal_result") return JournalEntry::Kind::kGoalResult;
   throw std::runtime_error("journal: unknown entry kind '" + name + "'");
 }
 
@@ -50,6 +62,11 @@ SqliteConnection& Initialise(SqliteConnection& connection, SessionJournal::Sync 
     throw std::runtime_error("journal: schema version " + std::to_string(version.Integer(0)) +
                              " is newer than this sceamd's " +
                              std::to_string(SessionJournal::kSchemaVersion));
+  } else if (version.Integer(0) < SessionJournal::kSchemaVersion) {
+    version.Reset();
+    connection.Prepare("UPDATE schema_version SET version = ?")
+        .Bind(1, std::int64_t{SessionJournal::kSchemaVersion})
+        .Step();
   }
   transaction.Commit();
   return connection;

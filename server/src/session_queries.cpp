@@ -44,7 +44,11 @@ PolygonView Session::PolygonsLocked() {
   if (source == MapSource::kScans) {
     if (!scan_polygons_ || scan_polygons_revision_ != mapper_->revision()) {
       const auto start = std::chrono::steady_clock::now();
-      scan_polygons_ = std::make_shared<const MultiPolygon>(mapper_->Polygons());
+      // On a copy: when keyframes are united changes the map that results, so only
+      // decisions unite them (FlushPolygonsLocked), at the points InProcessExplorationService
+      // does. A read of revision r equals what a decision at r unites.
+      PolygonMap preview = mapper_->polygon_map();
+      scan_polygons_ = std::make_shared<const MultiPolygon>(preview.Polygons());
       scan_polygons_revision_ = mapper_->revision();
       metrics_.ObserveStage(
           "polygon_update",

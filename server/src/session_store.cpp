@@ -25,6 +25,12 @@ std::string NowRfc3339() {
   return buffer;
 }
 
+// The path's {id} is the field at fault, so that clients can tell an unknown session from
+// an unknown route.
+ApiError UnknownSession(const std::string& id) {
+  return {404, "not-found", "Not found", "no session '" + id + "'", "id"};
+}
+
 }  // namespace
 
 SessionStore::SessionStore(SessionJournal& journal, Metrics& metrics, std::size_t max_sessions)
@@ -61,7 +67,12 @@ std::shared_ptr<Session> SessionStore::Create(std::string name, SessionConfig co
   std::string id = NewId();
   while (sessions_.contains(id)) id = NewId();
   SessionInfo info{id, std::move(name), NowRfc3339()};
-  journal_.CreateSession({info.id, info.name, info.created_at, EncodeSessionConfig(config).dump()});
+  try {
+    journal_.CreateSession(
+        {info.id, info.name, info.created_at, EncodeSessionConfig(config).dump()});
+  } catch (const std::exception& error) {
+    throw ApiError::Unavailable(std::string("the session could not be stored: ") + error.what());
+  }
   auto session = std::make_shared<Session>(std::move(info), std::move(config), journal_, metrics_);
   sessions_[id] = session;
   return session;
@@ -70,7 +81,7 @@ std::shared_ptr<Session> SessionStore::Create(std::string name, SessionConfig co
 std::shared_ptr<Session> SessionStore::Find(const std::string& id) const {
   std::shared_lock lock(mutex_);
   const auto it = sessions_.find(id);
-  if (it == sessions_.end()) throw ApiError::NotFound("no session '" + id + "'");
+  if (it == sessions_.end()) throw UnknownSession(id);
   return it->second;
 }
 
@@ -86,7 +97,7 @@ void SessionStore::Delete(const std::string& id) {
   {
     std::unique_lock lock(mutex_);
     const auto it = sessions_.find(id);
-    if (it == sessions_.end()) throw ApiError::NotFound("no session '" + id + "'");
+    if (it == sessions_.end()) throw UnknownSession(id);
     session = std::move(it->second);
     sessions_.erase(it);
   }

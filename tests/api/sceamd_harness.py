@@ -108,7 +108,8 @@ class Contract:
         assert media_type in content, (
             f"{method} {template} {status}: content type {media_type!r} not in {sorted(content)}")
         schema = content[media_type].get("schema")
-        if schema is not None and (media_type.endswith("json")):
+        # JSON lines (application/x-ndjson) are many documents, not one.
+        if schema is not None and media_type.endswith("json") and not media_type.endswith("ndjson"):
             try:
                 self.schema_validator(schema).validate(response.json())
             except jsonschema.ValidationError as error:
@@ -407,3 +408,105 @@ def cached_stream(count, beams=360, room_key="default"):
         room = Room(10.0, 6.0, boxes=[(4.5, 2.5, 5.5, 3.5)]) if room_key == "pillar" else Room()
         _SCAN_CACHE[key] = scan_stream(room, count, beams=beams)
     return [dict(scan) for scan in _SCAN_CACHE[key]]
+
+
+# --------------------------------------------------------------------------------------
+# Server-sent events
+
+
+class EventStream:
+    """GET .../events read event by event: next() returns (type, data, id) or None at the
+    end of the stream. Comment lines (keep-alives) are skipped."""
+
+    def __init__(self, port, session_id, headers=None, timeout=120):
+        self.connection = http.client.HTTPConnection("127.0.0.1", port, timeout=timeout)
+        self.connection.request("GET", f"/v1/sessions/{session_id}/events", headers=headers or {})
+        self.response = self.connection.getresponse()
+        self.status = self.response.status
+        self.headers = {k.lower(): v for k, v in self.response.getheaders()}
+
+    def next(self):
+        fields = {}
+        while True:
+            line = self.response.readline()
+            if not line:
+                return None
+            line = line.decode().rstrip("\r\n")
+            if line == "":
+                if "event" in fields or "data" in fields:
+                    data = json.loads(fields["data"]) if "data" in fields else None
+                    return fields.get("event", "message"), data, fields.get("id")
+                continue
+            if line.startswith(":"):
+                continue
+            name, _, value = line.partition(":")
+            fields[name] = value[1:] if value.startswith(" ") else value
+
+    def until(self, event_type):
+        """The events up to and including the first of `event_type`."""
+        seen = []
+        while True:
+            event = self.next()
+            assert event is not None, f"the stream ended before a {event_type!r} event: {seen}"
+            seen.append(event)
+            if event[0] == event_type:
+                return seen
+
+    def close(self):
+        self.connection.close()
+
+
+# --------------------------------------------------------------------------------------
+# A robot in the harness's rectangular room that goes straight to each goal
+
+
+class TeleportingRobot:
+    """Explores a Room through the daemon: scans where it stands, plans, walks the plan's
+    path scanning every `step_m`, reports the goal reached, plans again, until done. The
+    odometry is exact. Returns the plans."""
+
+    def __init__(self, client, session_id, room, beams=180, step_m=0.5):
+        self.client = client
+        self.sid = session_id
+        self.room = room
+        self.beams = beams
+        self.step_m = step_m
+        self.seq = 0
+        self.pose = None
+
+    def scan_at(self, x, y, theta):
+        scan = self.room.cast(x, y, theta, beams=self.beams)
+        scan.update(seq=self.seq, stamp=0.1 * self.seq,
+                    pose={"x": x, "y": y, "theta": theta})
+        self.seq += 1
+        response = self.client.post(f"/v1/sessions/{self.sid}/scans", scan)
+        assert response.status == 200, response
+        self.pose = response.json()["scans"][0]["pose"]
+
+    def walk(self, path):
+        x, y = self.pose["x"], self.pose["y"]
+        for px, py in path:
+            distance = math.hypot(px - x, py - y)
+            steps = max(1, int(math.ceil(distance / self.step_m)))
+            theta = math.atan2(py - y, px - x) if distance > 1e-9 else self.pose["theta"]
+            for k in range(1, steps + 1):
+                self.scan_at(x + (px - x) * k / steps, y + (py - y) * k / steps, theta)
+            x, y = px, py
+
+    def explore(self, start, max_decisions=40, strategy=None):
+        self.scan_at(*start)
+        plans = []
+        for _ in range(max_decisions):
+            body = {"strategy": strategy} if strategy else None
+            response = self.client.post(f"/v1/sessions/{self.sid}/plan", body)
+            assert response.status == 200, response
+            plan = response.json()
+            plans.append(plan)
+            if plan["done"] or not plan["goals"]:
+                return plans
+            goal = plan["goals"][0]
+            self.walk(plan["path"][1:] + [goal["position"]])
+            result = self.client.post(f"/v1/sessions/{self.sid}/goals/{goal['id']}/result",
+                                      {"outcome": "reached"})
+            assert result.status == 200, result
+        return plans

@@ -191,7 +191,7 @@ class DaemonRoutesTest(DaemonTestCase):
     def test_query_parameters_are_checked(self):
         sid = self.client.create_session()
         self.assertProblem(self.client.get(f"/v1/sessions/{sid}/occupancy?format=tiff"), 400, "format")
-        self.assertProblem(self.client.get(f"/v1/sessions/{sid}/mesh?layer=informative"), 400, "layer")
+        self.assertProblem(self.client.get(f"/v1/sessions/{sid}/mesh?layer=frontier"), 400, "layer")
         self.assertProblem(self.client.get(f"/v1/sessions/{sid}/mesh?format=csv"), 400, "format")
 
     def test_metrics(self):

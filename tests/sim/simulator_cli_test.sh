@@ -58,6 +58,13 @@ assert "| sceam | 4 |" in md and "| hybrid50 | 4 |" in md, md
 assert len(open(t + "/bench/runs.csv").read().splitlines()) == 9
 assert len(open(t + "/bench/runs.jsonl").read().splitlines()) == 8
 assert "area_explored_percent" in open(t + "/bench/summary.csv").read()'
+expect "bench charts" '
+from PIL import Image
+for name in ["area_explored", "path_length", "sim_time", "rooms_visited"]:
+    image = Image.open(t + "/bench/charts/" + name + ".png").convert("RGB")
+    assert image.size == (800, 480), (name, image.size)
+    assert image.getpixel((0, 0)) == (247, 248, 252), name
+    assert len(set(image.getdata())) > 4, name'
 check "unknown strategy" 2 "$bin/sceam-sim" run --plan "$tmp/house.json" --strategy wander
 check "missing plan" 2 "$bin/sceam-sim" run --plan "$tmp/none.json"
 check "start in a wall" 2 "$bin/sceam-sim" run --plan "$tmp/house.json" --start 500,1

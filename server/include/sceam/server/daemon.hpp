@@ -24,6 +24,10 @@ struct DaemonOptions {
   std::string token;           // empty: no authentication
   bool protect_reads = false;  // with a token: reads need it too
   int threads = 32;            // HTTP workers; each open keep-alive connection holds one
+  // Open event streams (GET .../events), each holding a worker; the pool is grown to
+  // max_streams + kWorkersBesideStreams when `threads` is smaller.
+  int max_streams = 16;
+  int stream_heartbeat_s = 15;  // a comment line this often finds clients that went away
   std::size_t max_body_mb = 64;
   std::size_t max_sessions = 64;
   std::size_t max_grid_cells = 16'000'000;  // cap on a session's mapping.grid.max_cells
@@ -34,6 +38,9 @@ struct DaemonOptions {
 
   nlohmann::json ToJson() const;  // for --print-config; the token is redacted
 };
+
+// Workers kept for everything but event streams (health checks, scans, plans).
+inline constexpr int kWorkersBesideStreams = 8;
 
 // The daemon: the journal under data_dir (locked against a second daemon), the sessions
 // it restores, and an httplib server with its own worker pool, short keep-alive, and

@@ -8,15 +8,30 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sceam/exploration/strategy_factory.hpp"
 #include "sceam/exploration/viewpoint_detector.hpp"
 #include "sceam/mapping/mapper.hpp"
 #include "sceam/server/json_reader.hpp"
 
 namespace sceam::server {
 
+// The decision layer's settings: the strategy a plan uses unless the request names
+// another, and every strategy's options (the visibility mesh's are `viewpoints`).
+struct ExplorationConfig {
+  StrategyPreset strategy = StrategyPreset::kSceam;
+  SceamMemoryOptions memory;
+  CompletionOptions completion;
+  IsceamOptions isceam;
+  FrontierStrategyOptions frontier;
+  GoalPlanningOptions goals;
+};
+
 struct SessionConfig {
   ViewpointOptions viewpoints = ViewpointOptions::Defaults();
   MapperOptions mapping;  // the sensor offset lives here
+  ExplorationConfig exploration;
+
+  StrategyOptions Strategy() const;
 };
 
 // `config` of POST /v1/sessions: absent keys keep core's defaults, unknown keys are a

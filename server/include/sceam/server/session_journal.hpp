@@ -1,7 +1,8 @@
 #pragma once
 
 // Durable storage of sessions: SQLite in WAL mode, one row per session (its complete
-// config) and one row per accepted mutation (a floor plan, a scan) in arrival order.
+// config) and one row per accepted mutation (a floor plan, a scan, a plan, a goal result)
+// in arrival order.
 // A restart rebuilds every session by replaying its entries through the same code that
 // applied them, which is deterministic. Append returns only after the transaction is
 // committed: with Sync::kFull (fsync per commit) it survives a crash of the machine, with
@@ -28,7 +29,8 @@ struct SessionRecord {
 };
 
 struct JournalEntry {
-  enum class Kind { kFloorPlan, kScan };
+  // A plan and a goal result change only the strategy's memory.
+  enum class Kind { kFloorPlan, kScan, kPlan, kGoalResult };
 
   Kind kind = Kind::kScan;
   std::optional<std::uint64_t> seq;   // scans only
@@ -38,7 +40,9 @@ struct JournalEntry {
 
 class SessionJournal {
  public:
-  static constexpr int kSchemaVersion = 1;
+  // 2 added the plan and goal-result kinds: a version-1 database is read as it is, and a
+  // version-1 daemon refuses a version-2 one rather than meet kinds it does not know.
+  static constexpr int kSchemaVersion = 2;
   enum class Sync { kFull, kNormal };
 
   // Opens or creates `file`, refusing a database written by a newer schema.

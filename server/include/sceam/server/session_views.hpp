@@ -98,6 +98,38 @@ struct TrajectoryView {
   double length_m = 0.0;
 };
 
+// iSCEAM's layers over the visibility mesh of one revision.
+struct MeshLayers {
+  std::uint64_t revision = 0;
+  std::optional<Mesh> informative;  // none when the grid has no uncertain cell
+  Mesh combined;
+};
+
+struct MeshLayerView {
+  std::uint64_t revision = 0;
+  std::shared_ptr<const Mesh> mesh;
+};
+
+struct GoalResultView {
+  std::uint64_t goal_id = 0;
+  std::string outcome;
+  bool known = false;  // the last plan issued it (else it was taken by its position)
+  std::uint64_t revision = 0;
+  std::size_t failed_goals = 0;
+  std::size_t reached_goals = 0;
+};
+
+struct UnvisitedView {
+  std::uint64_t revision = 0;
+  std::string strategy;
+  std::vector<Point2> candidates;
+  std::vector<Point2> remaining;
+  double search_radius_m = 0.0;
+  bool done = false;
+  std::string status;
+  std::optional<std::uint64_t> plan_id;  // the plan it was taken from, when one
+};
+
 struct ViewpointView {
   std::uint64_t revision = 0;
   MapSource source = MapSource::kNone;
