@@ -8,7 +8,10 @@
 #include "sceam/server/httplib.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <stdexcept>
+#include <thread>
 
 #include "sceam/server/api_routes.hpp"
 #include "sceam/server/bearer_auth.hpp"
@@ -73,6 +76,7 @@ struct Daemon::State {
   std::unique_ptr<RouteTable> routes;
   httplib::Server server;
   int listen_fd = -1;
+  std::atomic<bool> stop_requested{false};
 };
 
 Daemon::Daemon(DaemonOptions options, const EventLog& log)
@@ -154,9 +158,27 @@ int Daemon::Bind() {
   return port;
 }
 
-bool Daemon::Run() { return state_->server.listen_after_bind(); }
+bool Daemon::Run() {
+  if (state_->stop_requested) return true;
+  // httplib's stop() acts only on a running server, so a SIGTERM between Bind and the
+  // accept loop would be lost and the daemon would never stop: the watcher repeats the
+  // stop once the loop runs. Stop() sets the flag before it stops, so either it or the
+  // watcher sees a running server.
+  std::atomic<bool> returned{false};
+  std::thread watcher([this, &returned] {
+    while (!returned && !state_->server.is_running()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    if (state_->stop_requested) state_->server.stop();
+  });
+  const bool listened = state_->server.listen_after_bind();
+  returned = true;
+  watcher.join();
+  return listened;
+}
 
 void Daemon::Stop() {
+  state_->stop_requested = true;
   // Open streams wait for events; they must return before the pool can be joined.
   if (state_->streams) state_->streams->Stop();
   if (state_->store) {

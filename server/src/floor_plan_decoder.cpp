@@ -208,6 +208,15 @@ FloorPlanUpload DecodeMultipart(const RequestBody& body) {
 
 }  // namespace
 
+void CheckFloorPlanRegions(const MultiPolygon& regions, const std::string& field_prefix) {
+  try {
+    CheckPlanExtent(regions, RingField(regions, 0, "outer"));
+  } catch (const ApiError& error) {
+    throw ApiError::Unprocessable(
+        field_prefix.empty() ? error.field() : field_prefix + "." + error.field(), error.detail());
+  }
+}
+
 FloorPlanUpload DecodeFloorPlan(const RequestBody& body) {
   if (body.media_type == "multipart/form-data") return DecodeMultipart(body);
   if (body.media_type == "application/json" || body.media_type == "application/geo+json") {

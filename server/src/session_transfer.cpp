@@ -5,6 +5,7 @@
 
 #include "sceam/io/floor_plan_json.hpp"
 #include "sceam/server/api_error.hpp"
+#include "sceam/server/floor_plan_decoder.hpp"
 #include "sceam/server/json_reader.hpp"
 #include "sceam/server/plan_codec.hpp"
 
@@ -92,6 +93,7 @@ class Importer {
     const JsonReader geometry = reader.Required("geometry");
     Result<sceam::FloorPlan> plan = ParseFloorPlanJson(geometry.json().dump());
     if (!plan) throw ApiError::FromInputError(plan.error(), geometry.path());
+    CheckFloorPlanRegions(plan->regions, geometry.path());
     session_.PutFloorPlan({std::move(plan->regions), reader.Required("format").String()});
   }
 

@@ -90,7 +90,12 @@ class ExportImportTest(DaemonTestCase):
         bad_end = json.loads(lines[-1])
         bad_end["revision"] += 1
         header = json.loads(lines[0])
+        # Checked as a PUT of the floor plan would be: a hole outside its outer ring.
+        stray_hole = json.dumps({"type": "floor_plan", "format": "polygon", "geometry": {
+            "outer": [[0, 0], [4, 0], [4, 4], [0, 4]],
+            "holes": [[[10, 10], [11, 10], [11, 11], [10, 11]]]}})
         cases = [
+            ("\n".join(lines[:1] + [stray_hole]), 422, "lines[1].geometry.holes[0]"),
             ("\n".join(lines[:scan_index] + ["{not json"] + lines[scan_index + 1:]), 400,
              f"lines[{scan_index}]"),
             ("\n".join(lines[:scan_index] + [json.dumps(broken_scan)] + lines[scan_index + 1:]),

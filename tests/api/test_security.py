@@ -2,14 +2,13 @@
 a token says so in its log."""
 
 import os
-import re
 import shutil
 import socket
 import subprocess
 import tempfile
 import unittest
 
-from sceamd_harness import SCEAMD, Client, Daemon
+from sceamd_harness import SCEAMD, Daemon
 
 SECRET = b"sceam-secret-beside-the-web-root"
 
@@ -88,10 +87,6 @@ class BindWarningTest(unittest.TestCase):
             [SCEAMD, "--port", "0", "--data-dir", os.path.join(workdir, "data"), "--log-level", "warn",
              *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=environment)
         line = process.stdout.readline().decode()
-        port = re.search(r":(\d+)/", line)
-        if port:
-            # Once it answers: sceamd loses a SIGTERM that comes before its listener runs.
-            Client(int(port.group(1))).get("/healthz", check=False)
         process.terminate()
         try:
             _, stderr = process.communicate(timeout=20)
@@ -100,6 +95,25 @@ class BindWarningTest(unittest.TestCase):
             raise
         self.assertRegex(line, r"listening on http://[0-9.:]+:\d+/")
         return stderr.decode()
+
+    def test_a_stop_signal_right_after_start_stops_the_daemon(self):
+        # The listening line comes just before the accept loop starts: a SIGTERM then
+        # used to be lost (httplib stops only a running server) and sceamd never exited.
+        for _ in range(5):
+            workdir = tempfile.mkdtemp(prefix="sceam_stop_")
+            self.addCleanup(shutil.rmtree, workdir, True)
+            process = subprocess.Popen(
+                [SCEAMD, "--port", "0", "--data-dir", os.path.join(workdir, "data"),
+                 "--log-level", "warn"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+            process.stdout.readline()
+            process.terminate()
+            try:
+                process.communicate(timeout=20)
+            except subprocess.TimeoutExpired:
+                process.kill()
+                process.communicate()
+                self.fail("sceamd did not stop on a SIGTERM sent as it started listening")
+            self.assertEqual(process.returncode, 0)
 
     def test_a_warning_when_listening_beyond_loopback_without_a_token(self):
         self.assertIn("beyond loopback without a token", self.start("--bind", "0.0.0.0"))

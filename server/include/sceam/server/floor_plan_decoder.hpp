@@ -23,4 +23,9 @@ struct FloorPlanUpload {
 // field for plans core refuses.
 FloorPlanUpload DecodeFloorPlan(const RequestBody& body);
 
+// The checks DecodeFloorPlan adds to core's (a plan within 10 km of the origin and 100 km
+// of boundary, holes inside their outer ring), for plans that arrive another way (a
+// session import's floor-plan line); fields are named under `field_prefix`.
+void CheckFloorPlanRegions(const MultiPolygon& regions, const std::string& field_prefix);
+
 }  // namespace sceam::server
