@@ -250,18 +250,6 @@ nlohmann::json EncodeGoalResult(const GoalResult& result) {
   return json;
 }
 
-bool ApplyGoalResult(StrategyState& state, const GoalResult& result) {
-  const bool known =
-      result.reached ? state.ReportReached(result.goal_id) : state.ReportFailed(result.goal_id);
-  if (known || !result.position) return known;
-  if (result.reached) {
-    state.ReportReached(*result.position);
-  } else {
-    state.ReportFailed(*result.position);
-  }
-  return true;
-}
-
 nlohmann::json EncodeStrategyState(const StrategyState& state) {
   nlohmann::json issued = nlohmann::json::array();
   for (const IssuedGoal& goal : state.issued_goals) {

@@ -1,4 +1,5 @@
 #include "sceam/server/session.hpp"
+#include "session_support.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,15 +11,9 @@
 namespace sceam::server {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::vector<std::uint8_t> Pack(const nlohmann::json& json) {
-  return nlohmann::json::to_msgpack(json);
-}
+using session_support::Clock;
+using session_support::Pack;
+using session_support::SecondsSince;
 
 nlohmann::json EncodeOutcome(const ScanOutcome& outcome) {
   return {{"pose", EncodePose(outcome.pose)},
@@ -133,7 +128,8 @@ std::size_t Session::ReplayLocked() {
       return;
     }
     if (entry.kind == JournalEntry::Kind::kGoalResult) {
-      ApplyGoalResult(strategy_state_, DecodeStoredGoalResult(JsonReader(payload, "journal")));
+      const GoalResult result = DecodeStoredGoalResult(JsonReader(payload, "journal"));
+      strategy_state_.Report(result.goal_id, result.position, result.reached);
       ++state_version_;
       const nlohmann::json outcome = nlohmann::json::from_msgpack(entry.outcome);
       if (EncodeStrategyState(strategy_state_) != outcome.at("state")) ++mismatches;

@@ -9,19 +9,14 @@
 #include "sceam/grid/planning_grid_from_occupancy.hpp"
 #include "sceam/server/api_error.hpp"
 #include "sceam/server/session.hpp"
+#include "session_support.hpp"
 
 namespace sceam::server {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double SecondsSince(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::vector<std::uint8_t> Pack(const nlohmann::json& json) {
-  return nlohmann::json::to_msgpack(json);
-}
+using session_support::Clock;
+using session_support::Pack;
+using session_support::SecondsSince;
 
 nlohmann::json GoalIds(const Plan& plan) {
   nlohmann::json ids = nlohmann::json::array();
@@ -129,7 +124,7 @@ GoalResultView Session::ReportGoal(const GoalResult& result) {
   RequireOpenLocked();
   StrategyState state = strategy_state_;
   const bool known = Issued(state, result.goal_id);
-  if (!ApplyGoalResult(state, result)) {
+  if (!state.Report(result.goal_id, result.position, result.reached)) {
     throw ApiError(404, "not-found", "Not found",
                    "goal " + std::to_string(result.goal_id) +
                        " is not in the last plan; send its position to report it",

@@ -20,6 +20,17 @@ bool StrategyState::ReportFailed(std::uint64_t id) {
   return goal != nullptr;
 }
 
+bool StrategyState::Report(std::uint64_t id, const std::optional<Point2>& position, bool reached) {
+  if (reached ? ReportReached(id) : ReportFailed(id)) return true;
+  if (!position) return false;
+  if (reached) {
+    ReportReached(*position);
+  } else {
+    ReportFailed(*position);
+  }
+  return true;
+}
+
 bool StrategyState::ReportReached(std::uint64_t id) {
   const IssuedGoal* goal = FindIssued(issued_goals, id);
   if (goal) ReportReached(goal->position);

@@ -28,17 +28,7 @@ Result<Plan> InProcessExplorationService::RequestPlan(const Pose2& robot) {
 }
 
 Result<Valid> InProcessExplorationService::ReportGoal(const GoalReport& report) {
-  // By id when the goal came from the last plan, else by where it was.
-  const bool reached = report.outcome == GoalOutcome::kReached;
-  const bool known =
-      reached ? state_.ReportReached(report.goal_id) : state_.ReportFailed(report.goal_id);
-  if (!known) {
-    if (reached) {
-      state_.ReportReached(report.position);
-    } else {
-      state_.ReportFailed(report.position);
-    }
-  }
+  state_.Report(report.goal_id, report.position, report.outcome == GoalOutcome::kReached);
   return Valid{};
 }
 

@@ -32,6 +32,9 @@ struct StrategyState {
   bool ReportReached(std::uint64_t id);
   void ReportFailed(const Point2& goal) { failed_goals.push_back(goal); }
   void ReportReached(const Point2& goal) { reached_goals.push_back(goal); }
+  // The rule every caller reports by: by id when the last plan issued the goal, else at
+  // `position` when one is given; false when neither applies.
+  bool Report(std::uint64_t id, const std::optional<Point2>& position, bool reached);
 
   bool IsBlacklisted(const Point2& point, double radius_m) const;
 

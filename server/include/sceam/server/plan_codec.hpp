@@ -59,10 +59,6 @@ GoalResult DecodeGoalResult(const std::string& goal_id, const JsonReader& body);
 GoalResult DecodeStoredGoalResult(const JsonReader& stored);
 nlohmann::json EncodeGoalResult(const GoalResult& result);
 
-// The rule of InProcessExplorationService::ReportGoal: by id when the last plan issued
-// the goal, else by its position when one is given. False when neither applies.
-bool ApplyGoalResult(StrategyState& state, const GoalResult& result);
-
 nlohmann::json EncodeStrategyState(const StrategyState& state);
 StrategyState DecodeStrategyState(const JsonReader& json);
 
