@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer: configures
-# build-asan/ (-O1 -g0: a CGAL file takes about 90 s under the sanitizers even so), builds
-# everything and runs ctest. Sanitizer reports of every process, sceamd started by the API
-# tests included, go to build-asan/sanitizer-logs/; any report fails the run, since a
-# daemon's report at exit would not change a test's outcome.
+# build-asan/ with clang (-O1 -g0: a CGAL file takes about 90 s under the sanitizers even
+# so), builds everything and runs ctest. The same build holds the libFuzzer targets
+# (SCEAM_FUZZ), so that CI compiles the libraries under the sanitizers once:
+# `SCEAM_FUZZ_BUILD=build-asan scripts/fuzz.sh` runs them. Sanitizer reports of every
+# process, sceamd started by the API tests included, go to build-asan/sanitizer-logs/; any
+# report fails the run, since a daemon's report at exit would not change a test's outcome.
 # Usage: scripts/sanitize.sh [ctest arguments...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g0" \
-  -DSCEAM_SANITIZE=ON -DBUILD_TESTING=ON
+cmake -S . -B build-asan -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g0" -DSCEAM_SANITIZE=ON -DSCEAM_FUZZ=ON -DBUILD_TESTING=ON
 cmake --build build-asan -j"${SCEAM_JOBS:-$(nproc)}"
 logs="$root/build-asan/sanitizer-logs"
 rm -rf "$logs"

@@ -62,6 +62,20 @@ void Session::Close() {
   events_.Close();
 }
 
+void Session::Delete() {
+  {
+    std::lock_guard lock(mutex_);
+    RequireOpenLocked();
+    try {
+      journal_.DeleteSession(info_.id);
+    } catch (const std::exception& error) {
+      throw ApiError::Unavailable(std::string("the session could not be deleted: ") + error.what());
+    }
+    closed_ = true;
+  }
+  events_.Close();
+}
+
 void Session::JournalLocked(JournalEntry entry) {
   const auto start = Clock::now();
   try {

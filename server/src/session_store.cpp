@@ -93,16 +93,11 @@ std::vector<std::shared_ptr<Session>> SessionStore::List() const {
 }
 
 void SessionStore::Delete(const std::string& id) {
-  std::shared_ptr<Session> session;
-  {
-    std::unique_lock lock(mutex_);
-    const auto it = sessions_.find(id);
-    if (it == sessions_.end()) throw UnknownSession(id);
-    session = std::move(it->second);
-    sessions_.erase(it);
-  }
-  session->Close();
-  journal_.DeleteSession(id);
+  const std::shared_ptr<Session> session = Find(id);
+  session->Delete();  // a 503 here keeps the session listed, as it is in the journal
+  std::unique_lock lock(mutex_);
+  const auto it = sessions_.find(id);
+  if (it != sessions_.end() && it->second == session) sessions_.erase(it);
 }
 
 std::size_t SessionStore::size() const {

@@ -1,6 +1,6 @@
 """A full disk: with every write failing (a file-size limit of one byte on the running
-daemon, which SQLite meets as a failed write), changes are refused with a 503 and
-nothing is applied; when space returns the daemon carries on, and a restart has exactly
+daemon, which SQLite meets as a failed write), changes and deletes are refused with a 503
+and nothing is applied; when space returns the daemon carries on, and a restart has exactly
 what was acknowledged."""
 
 import resource
@@ -32,6 +32,7 @@ class DiskFullTest(DaemonTestCase):
                                                         {"scans": scans[5:8]}), 503)
                     self.assertProblem(self.client.put(f"/v1/sessions/{plan_sid}/floorplan", SQUARE), 503)
                     self.assertProblem(self.client.post("/v1/sessions", {"name": "new"}), 503)
+                    self.assertProblem(self.client.delete(f"/v1/sessions/{plan_sid}"), 503)
             self.assertEqual(self.client.get("/healthz").status, 200)
             self.assertEqual({s: self.client.get(f"/v1/sessions/{s}").json() for s in (sid, plan_sid)},
                              before)
@@ -42,12 +43,16 @@ class DiskFullTest(DaemonTestCase):
         self.assertEqual(self.client.post(f"/v1/sessions/{sid}/scans", {"scans": scans[5:8]}).status, 200)
         self.assertEqual(self.client.put(f"/v1/sessions/{plan_sid}/floorplan", SQUARE).status, 200)
         third = self.client.create_session(name="after")
+        doomed = self.client.create_session(name="deleted when space returned")
+        self.assertEqual(self.client.delete(f"/v1/sessions/{doomed}").status, 204)
         expected = {s: self.client.get(f"/v1/sessions/{s}").json() for s in (sid, plan_sid, third)}
         self.assertEqual(expected[sid]["scan_count"], 8)
 
         self.daemon.restart(hard=True)
         client = self.daemon.client()
         restored = {s: client.get(f"/v1/sessions/{s}").json() for s in (sid, plan_sid, third)}
+        self.assertEqual(client.get(f"/v1/sessions/{doomed}").status, 404)
+        self.assertEqual(len(client.get("/v1/sessions").json()["sessions"]), 3)
         for s in restored:
             self.assertEqual(restored[s]["revision"], expected[s]["revision"])
             self.assertEqual(restored[s]["scan_count"], expected[s]["scan_count"])

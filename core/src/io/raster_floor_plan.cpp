@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -185,6 +186,15 @@ Result<MultiPolygon> TraceFreeSpace(const GreyImage& image, const MapMetadata& m
   if (image.width <= 0 || image.height <= 0 ||
       image.pixels.size() != static_cast<std::size_t>(image.width) * image.height) {
     return ImageError("image has no pixels or its pixel count does not match its size");
+  }
+  // Polygon clean-up overflows on coordinates near 1e300 (a resolution of 1e300 crashed it);
+  // no building spans a thousand kilometres.
+  constexpr double kMaxMapExtentM = 1e6;
+  if (!(map.resolution_m * std::max(image.width, image.height) <= kMaxMapExtentM)) {
+    return InputError{"resolution", "the map would span more than 1000 km"};
+  }
+  if (!(std::max(std::abs(map.origin_x_m), std::abs(map.origin_y_m)) <= kMaxMapExtentM)) {
+    return InputError{"origin", "must lie within 1000 km of the map frame's origin"};
   }
   std::vector<std::uint8_t> states;
   if (!SelectRegion(image, map, states)) {

@@ -68,6 +68,7 @@ bool PolygonMap::AddScan(const LaserScan& scan, const Pose2& sensor_pose) {
   has_keyframe_ = true;
   last_keyframe_pose_ = sensor_pose;
   ++keyframe_count_;
+  if (pending_.size() >= options_.max_pending_keyframes) Polygons();
   return true;
 }
 

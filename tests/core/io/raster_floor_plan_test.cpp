@@ -284,6 +284,11 @@ TEST_F(RasterFloorPlanTest, RejectsMapsWithoutFreeSpaceOrTooManyVertices) {
       << dense.error().message;
 
   EXPECT_EQ(TraceFreeSpace(dotted, Metadata(0.0)).error().field, "resolution");
+  // Coordinates near 1e300 once crashed the polygon clean-up; they are refused before it.
+  const GreyImage free_square{3, 3, std::vector<std::uint8_t>(9, 254)};
+  ASSERT_TRUE(TraceFreeSpace(free_square, Metadata(1000.0)).ok());
+  EXPECT_EQ(TraceFreeSpace(free_square, Metadata(1e300)).error().field, "resolution");
+  EXPECT_EQ(TraceFreeSpace(free_square, Metadata(0.05, -1e300)).error().field, "origin");
   EXPECT_EQ(TraceFreeSpace(GreyImage{2, 2, {254}}, Metadata(1.0)).error().field, "image");
   const std::vector<std::uint8_t> garbage = {'G', 'I', 'F', '8'};
   EXPECT_EQ(ParseRasterFloorPlan(garbage, Metadata(1.0)).error().field, "image");

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "../scan/synthetic_world.hpp"
 #include "sceam/geometry/polygon_containment.hpp"
 #include "sceam/polygon/polygon_ops.hpp"
@@ -71,6 +73,27 @@ TEST_F(PolygonMapTest, RevisitsDoNotGrowTheVertexCount) {
   // Re-observed walls add sub-gamma teeth that Douglas-Peucker removes again.
   EXPECT_LE(vertices[3], vertices[0] * 5 / 4);
   EXPECT_LE(vertices[3], vertices[1] * 11 / 10);
+}
+
+TEST_F(PolygonMapTest, AStreamNobodyReadsQueuesAtMostTheCap) {
+  PolygonMapOptions options;
+  options.max_pending_keyframes = 8;
+  PolygonMap capped(options);
+  PolygonMap lazy;
+  std::size_t most_pending = 0;
+  for (int lap = 0; lap < 3; ++lap) {
+    for (const Pose2& pose : testing::HouseLoop()) {
+      const LaserScan scan = testing::CastScan(world_, pose, testing::ScanSpec{}, noise_);
+      capped.AddScan(scan, pose);
+      lazy.AddScan(scan, pose);
+      most_pending = std::max(most_pending, capped.pending_keyframes());
+    }
+  }
+  EXPECT_LT(most_pending, 8u);
+  EXPECT_GT(lazy.pending_keyframes(), 40u);  // 44: three laps of the loop
+  // United in batches or all at once, the same free space.
+  const double lazy_area = Area(lazy.Polygons());
+  EXPECT_NEAR(Area(capped.Polygons()), lazy_area, 0.01 * lazy_area);
 }
 
 TEST_F(PolygonMapTest, KeyframesNeedMotion) {

@@ -10,7 +10,8 @@
 // On the shared logs (maps of 900-2400 vertices) one keyframe costs about 1.5 ms of CPU
 // (bench/mapping_benchmark.cpp, BM_PolygonUnionSequential). Keyframes queue up and are
 // united when the polygons are first asked for, pairwise as a balanced tree, so a scan
-// stream pays nothing until someone plans and a whole log's catch-up costs 0.1-0.3 s.
+// stream pays nothing until someone plans (or the queue is full) and a whole log's catch-up
+// costs 0.1-0.3 s.
 // Revisits cannot grow V without bound: Douglas-Peucker after each union removes the
 // sub-gamma teeth that re-observed walls add (tested over repeated laps).
 
@@ -31,14 +32,17 @@ struct PolygonMapOptions {
   double buffer_m = -0.25;             // beta
   // Returns farther than this are pulled in to it (their free space is still free).
   double max_range_m = std::numeric_limits<double>::infinity();
+  // A stream nobody reads would queue keyframes (a 720-beam ring is 11.5 KB) without end;
+  // at this many they are united on the spot. A decision every 60 s of driving stays below.
+  std::size_t max_pending_keyframes = 128;
 };
 
 class PolygonMap {
  public:
   explicit PolygonMap(const PolygonMapOptions& options = {});
 
-  // Queues the scan when the sensor moved or turned enough since the last keyframe.
-  // Returns whether it did.
+  // Queues the scan when the sensor moved or turned enough since the last keyframe, and
+  // unites the queue when it is full. Returns whether the scan became a keyframe.
   bool AddScan(const LaserScan& scan, const Pose2& sensor_pose);
   // Unites every queued keyframe into the map, then returns it.
   const MultiPolygon& Polygons();

@@ -47,6 +47,10 @@ class Session {
   // After Close() (the session was deleted) every mutation is a 404; Close waits for the
   // mutation in progress, so that nothing is journaled for a deleted session.
   void Close();
+  // Deletes the session's journal, then closes it, under the lock every mutation takes: no
+  // write lands in between, and a delete the journal refuses (a full disk) is a 503 that
+  // leaves the session open and whole. Throws the 404 when it was deleted already.
+  void Delete();
 
   // Rebuilds the state from the journal; returns the entries whose replay disagreed with
   // the recorded outcome (expected: none).
