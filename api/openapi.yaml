@@ -336,6 +336,14 @@ components:
             min_prominence_m: {type: number, minimum: 0, maximum: 100}
             min_depth_m: {type: number, minimum: 0, maximum: 100}
             coverage_radius_m: {type: number, minimum: 0, maximum: 1000}
+            plateau_tolerance_m:
+              type: number
+              minimum: 0
+              maximum: 100
+              description: >-
+                Above 0, each peak moves to the most central cell of its plateau (the cells
+                joined to it no more than this far below it), so that a long room's flat
+                ridge gives its middle. 0 keeps the highest cell, as the method does.
     MapperOptions:
       type: object
       additionalProperties: false
@@ -739,7 +747,7 @@ components:
         pose: {$ref: '#/components/schemas/Pose'}
     PlannedGoal:
       type: object
-      required: [id, position, requested, score, distance_m, arrival_radius_m]
+      required: [id, position, requested, score, distance_m, arrival_radius_m, kind]
       additionalProperties: false
       properties:
         id:
@@ -758,6 +766,13 @@ components:
           description: >-
             How close the robot must come for the goal to count as reached: half SCEAM's
             memory radius for a viewpoint (standing there visits it), 0.3 m for a frontier.
+        kind:
+          type: string
+          enum: [viewpoint, frontier]
+          description: >-
+            A viewpoint (SCEAM, iSCEAM) is a spot to stand and scan from; a frontier is a
+            spot to look past the known map from (the frontier strategies, and SCEAM's
+            completion once no viewpoint is left).
     Plan:
       type: object
       required: [plan_id, revision, strategy, pose, status, done, reason, goals, first_goal, path,
@@ -958,6 +973,7 @@ paths:
         '401': {$ref: '#/components/responses/Unauthorized'}
         '404': {$ref: '#/components/responses/NotFound'}
         '413': {$ref: '#/components/responses/PayloadTooLarge'}
+        '503': {$ref: '#/components/responses/Unavailable'}
   /v1/sessions/{id}/scans:
     parameters: [{$ref: '#/components/parameters/SessionId'}]
     post:

@@ -63,6 +63,7 @@ add_library(sceam_core
   src/peaks/coverage_peaks.cpp
   src/peaks/mesh_normalization.cpp
   src/peaks/peak_local_max.cpp
+  src/peaks/plateau_centre.cpp
   src/peaks/prominence_peaks.cpp
   src/sampling/uniform_sampler.cpp
   src/scan/laser_scan.cpp

@@ -46,6 +46,8 @@ std::vector<MetricColumn> BenchColumns() {
       {"oracle_ratio", "oracle ratio", 2, [](R r) { return r.metrics.oracle_ratio; }},
       {"viewpoint_error_mean_m", "vp error m", 2,
        [](R r) { return r.metrics.viewpoint_error_mean_m; }},
+      {"viewpoint_goal_error_mean_m", "vp goals' error m", 2,
+       [](R r) { return r.metrics.viewpoint_goal_error_mean_m; }},
       {"path_repetition_percent", "repeat %", 1,
        [](R r) { return std::optional<double>(100.0 * r.metrics.path_repetition); }},
       {"sim_time_s", "sim s", 0, [](R r) { return r.metrics.sim_time_s; }},

@@ -15,6 +15,10 @@ void AddSimArguments(CLI::App& command, SimArguments& arguments) {
       ->expected(2, 3);
   command.add_option("--resolution", arguments.resolution, "Metres per pixel of a bare image")
       ->check(CLI::PositiveNumber);
+  command
+      .add_option("--retarget", arguments.retarget_period_s,
+                  "Seconds between plans while driving (0: only on reached or failed)")
+      ->check(CLI::NonNegativeNumber);
   command.add_flag("--no-drift", arguments.no_drift, "Perfect odometry");
 }
 
@@ -23,6 +27,7 @@ ExperimentSettings SettingsFrom(const SimArguments& arguments) {
   settings.run.lidar.beams = arguments.beams;
   settings.run.lidar.rate_hz = arguments.rate_hz;
   settings.run.max_sim_time_s = arguments.max_sim_time_s;
+  settings.run.retarget_period_s = arguments.retarget_period_s;
   if (arguments.start) {
     const std::vector<double>& start = *arguments.start;
     settings.run.start = Pose2{start[0], start[1], start.size() > 2 ? start[2] : 0.0};

@@ -16,6 +16,7 @@ struct SimArguments {
   int beams = 720;
   double rate_hz = 10.0;
   double max_sim_time_s = 3600.0;
+  double retarget_period_s = ExplorationRunOptions{}.retarget_period_s;
   std::optional<std::vector<double>> start;  // x, y[, theta]
   std::optional<double> resolution;          // metres per pixel of a bare image
   bool no_drift = false;

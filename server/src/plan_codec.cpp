@@ -19,6 +19,7 @@ constexpr std::array kPlanStatuses{PlanStatus::kGoalsAhead, PlanStatus::kExplore
 constexpr std::array kDropReasons{GoalDropReason::kOutsideRegion, GoalDropReason::kBlacklisted,
                                   GoalDropReason::kNoTraversableCell, GoalDropReason::kUnreachable,
                                   GoalDropReason::kDuplicate};
+constexpr std::array kGoalKinds{GoalKind::kFrontier, GoalKind::kViewpoint};
 constexpr std::array<std::pair<OrderMethod, const char*>, 3> kOrderMethods{
     {{OrderMethod::kTrivial, "trivial"},
      {OrderMethod::kHeldKarp, "held_karp"},
@@ -69,7 +70,8 @@ nlohmann::json EncodeGoal(const PlannedGoal& goal) {
           {"requested", EncodePoint(goal.requested)},
           {"score", goal.score},
           {"distance_m", goal.distance_m},
-          {"arrival_radius_m", goal.arrival_radius_m}};
+          {"arrival_radius_m", goal.arrival_radius_m},
+          {"kind", ToString(goal.kind)}};
 }
 
 PlannedGoal DecodeGoal(const JsonReader& reader) {
@@ -80,6 +82,7 @@ PlannedGoal DecodeGoal(const JsonReader& reader) {
   goal.score = reader.Required("score").Number();
   goal.distance_m = reader.Required("distance_m").Number();
   goal.arrival_radius_m = reader.Required("arrival_radius_m").Number();
+  goal.kind = FromName(reader.Required("kind"), kGoalKinds);
   return goal;
 }
 

@@ -53,7 +53,8 @@ std::vector<Resolved> Resolve(std::span<const GoalCandidate> candidates,
     Resolved resolved{PlannedGoal{.position = grid.CellCenter(*cell),
                                   .requested = candidate.position,
                                   .score = candidate.score,
-                                  .arrival_radius_m = candidate.arrival_radius_m},
+                                  .arrival_radius_m = candidate.arrival_radius_m,
+                                  .kind = candidate.kind},
                       *cell, candidate.gain};
     const auto [it, inserted] = by_cell.try_emplace(*cell, snapped.size());
     if (inserted) {

@@ -32,4 +32,8 @@ std::string_view ToString(GoalDropReason reason) {
   return "unknown";
 }
 
+std::string_view ToString(GoalKind kind) {
+  return kind == GoalKind::kViewpoint ? "viewpoint" : "frontier";
+}
+
 }  // namespace sceam

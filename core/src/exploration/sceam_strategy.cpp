@@ -43,8 +43,8 @@ void PlanRemainingViewpoints(std::span<const Point2> candidates, std::span<const
   std::vector<GoalCandidate> remaining;
   for (std::size_t i : outcome.remaining) {
     plan.remaining.push_back(candidates[i]);
-    remaining.push_back(
-        {candidates[i], i < scores.size() ? scores[i] : 0.0, 0.0, options.memory.arrival_radius_m});
+    remaining.push_back({candidates[i], i < scores.size() ? scores[i] : 0.0, 0.0,
+                         options.memory.arrival_radius_m, GoalKind::kViewpoint});
   }
   if (on_stage_done) on_stage_done("memory");
   if (outcome.exhausted) {

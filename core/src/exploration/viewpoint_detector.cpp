@@ -10,6 +10,7 @@
 #include "sceam/peaks/coverage_peaks.hpp"
 #include "sceam/peaks/mesh_normalization.hpp"
 #include "sceam/peaks/peak_local_max.hpp"
+#include "sceam/peaks/plateau_centre.hpp"
 #include "sceam/peaks/prominence_peaks.hpp"
 #include "sceam/sampling/uniform_sampler.hpp"
 
@@ -37,7 +38,10 @@ std::vector<MeshCell> SelectPeaks(const Mesh& mesh, const MeshValues& normalized
     std::vector<MeshCell> cells;
     for (const ProminentPeak& peak :
          ProminentPeaks(mesh.mean, mesh.inside, options.min_prominence_m, options.min_depth_m)) {
-      cells.push_back(peak.cell);
+      cells.push_back(
+          options.plateau_tolerance_m > 0.0
+              ? CentreOfPlateau(mesh.mean, mesh.inside, peak.cell, options.plateau_tolerance_m)
+              : peak.cell);
     }
     // A plan with no spot min_depth_m deep (a cluttered arena) still has a best spot.
     if (cells.empty()) {

@@ -46,6 +46,8 @@ ViewpointOptions ViewpointOptions::Defaults() {
   options.peaks.min_prominence_m = 0.2;
   options.peaks.min_depth_m = 0.5;
   options.peaks.coverage_radius_m = 8.0;
+  // A long room's ridge is flat: its middle, not wherever the GP's residuals peak.
+  options.peaks.plateau_tolerance_m = 0.1;
   return options;
 }
 

@@ -1,5 +1,6 @@
 #include "sceam/simulation/exploration_run.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -64,21 +65,28 @@ bool ExplorationRun::Advance(const DriveCommand& command) {
   return Scan();
 }
 
-bool ExplorationRun::Decide() {
-  if (record_.decisions >= options_.max_decisions) {
-    Stop(StopReason::kDecisionCap, std::to_string(record_.decisions) + " decisions");
-    return false;
-  }
+Result<Plan> ExplorationRun::RequestPlan() {
   Result<Plan> plan = service_.RequestPlan(estimate_);
   ++record_.decisions;
+  last_plan_s_ = now_s_;
   if (!plan) {
     Stop(StopReason::kServiceError, "plan refused: " + plan.error().ToString());
-    return false;
+    return plan;
   }
   record_.decision_log.push_back(
       {now_s_, plan->status, plan->candidates, static_cast<int>(plan->remaining.size()),
        static_cast<int>(plan->goals.size()), static_cast<int>(plan->dropped.size()),
        plan->search_radius_m, plan->reason});
+  return plan;
+}
+
+bool ExplorationRun::Decide() {
+  if (record_.decisions >= options_.max_decisions) {
+    Stop(StopReason::kDecisionCap, std::to_string(record_.decisions) + " decisions");
+    return false;
+  }
+  Result<Plan> plan = RequestPlan();
+  if (!plan) return false;
   if (plan->status == PlanStatus::kRobotBlocked) {
     if (++blocked_decisions_ > options_.max_blocked_decisions) {
       Stop(StopReason::kRobotBlocked, plan->reason);
@@ -110,6 +118,48 @@ bool ExplorationRun::Decide() {
   return true;
 }
 
+void ExplorationRun::Retarget() {
+  Result<Plan> plan = RequestPlan();
+  // A plan without goals mid-way (the robot in a doorway's inflation, say) changes nothing:
+  // the navigator has a path to the goal it follows, and Decide has the last word on
+  // arrival.
+  if (!plan || plan->goals.empty()) return;
+  std::vector<PlannedGoal>& goals = plan->goals;
+  auto follow = std::find_if(goals.begin(), goals.end(),
+                             [&](const PlannedGoal& goal) { return goal.id == goal_->id; });
+  if (follow == goals.end()) {
+    // A goal that moved farther than the id match radius has a new id: a viewpoint as its
+    // room comes into view, a frontier's middle as the frontier shrinks.
+    double nearest = options_.retarget_follow_radius_m;
+    for (auto it = goals.begin(); it != goals.end(); ++it) {
+      const double distance = (it->position - goal_->position).norm();
+      if (it->kind == goal_->kind && distance <= nearest) {
+        nearest = distance;
+        follow = it;
+      }
+    }
+  }
+  if (follow != goals.end()) {
+    if (follow->id == goal_->id && follow->position == goal_->position) return;
+    goal_->id = follow->id;
+    goal_->position = follow->position;
+    navigator_.MoveGoal(goal_->position,
+                        follow == goals.begin() ? std::move(plan->path) : std::vector<Point2>{});
+    return;
+  }
+  // A viewpoint the memory counts as visited once the robot is near is still driven to,
+  // so that the robot stands in its room; a frontier gives way to a room that came into
+  // view (its viewpoint), not to another frontier, so that the robot does not dither.
+  if (goal_->kind == GoalKind::kViewpoint || goals.front().kind != GoalKind::kViewpoint) return;
+  record_.goals.push_back({goal_->id, goal_->position, GoalOutcome::kSuperseded,
+                           "a room came into view on the way", goal_issued_s_, now_s_,
+                           drive_.pose(), goal_->kind});
+  goal_ = goals.front();
+  goal_issued_s_ = now_s_;
+  navigator_.SetGoal(goal_->position, std::move(plan->path), estimate_.Translation(), now_s_,
+                     goal_->arrival_radius_m);
+}
+
 void ExplorationRun::Finish(GoalOutcome outcome, std::string reason) {
   const bool instant = now_s_ == goal_issued_s_;
   if (outcome == GoalOutcome::kReached && instant && last_instant_goal_ &&
@@ -122,8 +172,8 @@ void ExplorationRun::Finish(GoalOutcome outcome, std::string reason) {
   } else if (!instant) {
     last_instant_goal_.reset();
   }
-  GoalRecord record{goal_->id,      goal_->position, outcome,      reason,
-                    goal_issued_s_, now_s_,          drive_.pose()};
+  GoalRecord record{goal_->id,      goal_->position, outcome,       reason,
+                    goal_issued_s_, now_s_,          drive_.pose(), goal_->kind};
   const Result<Valid> reported = service_.ReportGoal({goal_->id, goal_->position, outcome, reason});
   record_.goals.push_back(std::move(record));
   goal_.reset();
@@ -143,6 +193,11 @@ RunRecord ExplorationRun::Run() {
     if (!goal_) {
       Decide();
       continue;
+    }
+    if (options_.retarget_period_s > 0.0 && now_s_ - last_plan_s_ >= options_.retarget_period_s &&
+        record_.decisions < options_.max_decisions) {
+      Retarget();
+      if (stopped_) break;
     }
     if (navigator_.WantsMap(now_s_)) {
       const Result<PlanningGrid> map = service_.Occupancy();

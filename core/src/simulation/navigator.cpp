@@ -37,6 +37,12 @@ void Navigator::SetGoal(const Point2& goal, std::vector<Point2> path, const Poin
   stuck_anchor_ = Point2::Constant(std::numeric_limits<double>::quiet_NaN());  // set by Update
 }
 
+void Navigator::MoveGoal(const Point2& goal, std::vector<Point2> path) {
+  goal_ = goal;
+  planned_on_map_ = !path.empty();
+  follower_.SetPath(std::move(path));
+}
+
 void Navigator::Fail(std::string reason) {
   state_ = NavigationState::kFailed;
   reason_ = std::move(reason);

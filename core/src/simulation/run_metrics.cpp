@@ -24,6 +24,8 @@ void CountGoals(const World& world, const RunRecord& record,
   }
   double error_sum = 0.0;
   int error_count = 0;
+  double viewpoint_error_sum = 0.0;
+  int viewpoint_error_count = 0;
   for (const GoalRecord& goal : record.goals) {
     switch (goal.outcome) {
       case GoalOutcome::kReached:
@@ -38,10 +40,18 @@ void CountGoals(const World& world, const RunRecord& record,
       case GoalOutcome::kUnreachable:
         ++metrics.goals_unreachable;
         continue;  // never a goal the robot set out for
+      case GoalOutcome::kSuperseded:
+        ++metrics.goals_superseded;
+        continue;  // a prediction the robot never stood at: a better one replaced it
     }
     if (!truth_viewpoints.empty()) {
-      error_sum += NearestDistance(goal.position, truth_viewpoints);
+      const double error = NearestDistance(goal.position, truth_viewpoints);
+      error_sum += error;
       ++error_count;
+      if (goal.kind == GoalKind::kViewpoint) {
+        viewpoint_error_sum += error;
+        ++viewpoint_error_count;
+      }
     }
   }
   metrics.rooms = world.rooms().size();
@@ -50,6 +60,9 @@ void CountGoals(const World& world, const RunRecord& record,
     metrics.rooms_visited_fraction = static_cast<double>(metrics.rooms_visited) / metrics.rooms;
   }
   if (error_count > 0) metrics.viewpoint_error_mean_m = error_sum / error_count;
+  if (viewpoint_error_count > 0) {
+    metrics.viewpoint_goal_error_mean_m = viewpoint_error_sum / viewpoint_error_count;
+  }
 }
 
 }  // namespace

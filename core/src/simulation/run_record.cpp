@@ -28,6 +28,8 @@ std::string_view ToString(GoalOutcome outcome) {
       return "failed";
     case GoalOutcome::kUnreachable:
       return "unreachable";
+    case GoalOutcome::kSuperseded:
+      return "superseded";
   }
   return "unknown";
 }

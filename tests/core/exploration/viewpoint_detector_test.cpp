@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "../test_data.hpp"
@@ -42,6 +44,29 @@ TEST(ViewpointDetectorTest, SquareRoomHasOneViewpointAtItsCentre) {
     ASSERT_EQ(result.viewpoints.size(), 1u);
     EXPECT_LT((result.viewpoints[0] - Point2(5, 5)).norm(), 0.5);
   }
+}
+
+TEST(ViewpointDetectorTest, ALongRoomsViewpointIsItsMiddle) {
+  // The ridge of a 12 x 3 m room is flat over 9 m: the viewpoint is its middle whatever the
+  // training points, not wherever the GP's residuals peak.
+  ViewpointOptions options = ViewpointOptions::Defaults();
+  std::vector<double> offsets;
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    options.sampling.seed = seed;
+    const ViewpointResult result = DetectViewpoints(Rectangle(0, 0, 12, 3), options);
+    ASSERT_EQ(result.viewpoints.size(), 1u);
+    offsets.push_back((result.viewpoints[0] - Point2(6, 1.5)).norm());
+    EXPECT_LT(offsets.back(), 0.3) << "seed " << seed;
+  }
+  options.peaks.plateau_tolerance_m = 0.0;  // the highest cell: anywhere along the ridge
+  double farthest = 0.0;
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    options.sampling.seed = seed;
+    const ViewpointResult result = DetectViewpoints(Rectangle(0, 0, 12, 3), options);
+    ASSERT_FALSE(result.viewpoints.empty());
+    farthest = std::max(farthest, (result.viewpoints[0] - Point2(6, 1.5)).norm());
+  }
+  EXPECT_GT(farthest, 1.0);
 }
 
 TEST(ViewpointDetectorTest, TwoRoomsJoinedByADoorHaveOneViewpointEach) {

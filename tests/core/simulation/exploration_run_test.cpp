@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <optional>
+
 #include "sceam/exploration/strategy_factory.hpp"
 #include "sceam/simulation/in_process_exploration_service.hpp"
 #include "sceam/simulation/run_metrics.hpp"
@@ -25,10 +28,13 @@ struct RunResult {
   RunMetrics metrics;
 };
 
-RunResult Explore(const MultiPolygon& plan, StrategyPreset preset, std::uint64_t seed) {
+RunResult Explore(const MultiPolygon& plan, StrategyPreset preset, std::uint64_t seed,
+                  std::optional<double> retarget_period_s = std::nullopt) {
   const World world(plan, RoomMap::FromBoxes(testing::TwoRoomBoxes()));
   InProcessExplorationService service(MapperOptions{}, preset, StrategyOptions{});
-  ExplorationRun run(world, service, FastOptions(seed));
+  ExplorationRunOptions options = FastOptions(seed);
+  if (retarget_period_s) options.retarget_period_s = *retarget_period_s;
+  ExplorationRun run(world, service, options);
   RunResult result;
   result.record = run.Run();
   const Result<PlanningGrid> map = service.Occupancy();
@@ -73,6 +79,23 @@ TEST(ExplorationRunSeedTest, SameSeedSameMetrics) {
   EXPECT_EQ(a.metrics.stop_reason, b.metrics.stop_reason);
   ASSERT_EQ(a.record.samples.size(), b.record.samples.size());
   EXPECT_EQ(a.record.samples.back().estimate.x, b.record.samples.back().estimate.x);
+}
+
+TEST(ExplorationRunSeedTest, GoalsFollowTheViewpointAsItsRoomComesIntoView) {
+  // Room B's first viewpoint is that of the wedge seen through the door; planning while
+  // driving moves the goal as the room opens up, so the robot stands nearer its middle.
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const RunResult once = Explore(testing::TwoRoomPlan(), StrategyPreset::kSceam, seed, 0.0);
+    const RunResult following = Explore(testing::TwoRoomPlan(), StrategyPreset::kSceam, seed, 1.0);
+    ASSERT_TRUE(once.metrics.viewpoint_error_mean_m && following.metrics.viewpoint_error_mean_m);
+    std::printf("seed %d: viewpoint error %.2f m planning on arrival, %.2f m every second\n",
+                static_cast<int>(seed), *once.metrics.viewpoint_error_mean_m,
+                *following.metrics.viewpoint_error_mean_m);
+    EXPECT_GT(following.metrics.decisions, once.metrics.decisions);
+    EXPECT_EQ(following.record.stop, StopReason::kExplored);
+    EXPECT_EQ(following.metrics.rooms_visited, 2);
+    EXPECT_LT(*following.metrics.viewpoint_error_mean_m, *once.metrics.viewpoint_error_mean_m);
+  }
 }
 
 TEST(ExplorationRunSeedTest, ADoorNarrowerThanTheRobotEndsWithAFailedGoalAndAReason) {

@@ -16,6 +16,7 @@ struct GoalCandidate {
   double score = 0.0;  // kept on the goal; ties in the cost order go to the higher score
   double gain = 0.0;   // for kLowestCost: what visiting it is worth (frontier size, metres)
   double arrival_radius_m = 0.3;  // copied to the PlannedGoal
+  GoalKind kind = GoalKind::kFrontier;
 };
 
 // kShortestOpenPath visits every goal in the order of the shortest open path from the

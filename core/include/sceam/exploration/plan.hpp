@@ -27,8 +27,13 @@ enum class GoalDropReason {
   kDuplicate,          // snapped onto the same cell as a better goal
 };
 
+// What a goal is for: a viewpoint is where to stand (and scan); a frontier is where to
+// look past the known map.
+enum class GoalKind { kFrontier, kViewpoint };
+
 std::string_view ToString(PlanStatus status);
 std::string_view ToString(GoalDropReason reason);
+std::string_view ToString(GoalKind kind);
 
 struct PlannedGoal {
   std::uint64_t id = 0;     // stable across plans while the goal moves less than a match radius
@@ -41,6 +46,7 @@ struct PlannedGoal {
   // (a 10-room house: 110 m with 0.3 m, 78 m with 1 m); a frontier must be stood on to
   // be seen past.
   double arrival_radius_m = 0.3;
+  GoalKind kind = GoalKind::kFrontier;
 };
 
 struct DroppedGoal {

@@ -27,6 +27,9 @@ struct PeakOptions {
   double min_depth_m = 0.5;
   // Adds peaks where nothing is seen within this radius (0 disables); see coverage_peaks.
   double coverage_radius_m = 0.0;
+  // > 0: each prominent peak moves to the centre of its plateau this close below it (see
+  // plateau_centre); 0 keeps the highest cell, as the method does.
+  double plateau_tolerance_m = 0.0;
 };
 
 }  // namespace sceam

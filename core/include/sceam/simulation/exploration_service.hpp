@@ -22,6 +22,7 @@ enum class GoalOutcome {
   kReached,
   kFailed,       // the robot set out and gave up (no path, stuck, timed out)
   kUnreachable,  // the last plan dropped it: no path from the robot (never set out)
+  kSuperseded,   // a frontier given up for a room that came into view on the way: never reported
 };
 
 struct GoalReport {

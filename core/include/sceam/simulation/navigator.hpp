@@ -53,6 +53,9 @@ class Navigator {
   // `arrival_radius_m` (the plan's), or goal_tolerance_m when none is given.
   void SetGoal(const Point2& goal, std::vector<Point2> path, const Point2& robot, double now_s,
                std::optional<double> arrival_radius_m = std::nullopt);
+  // The same goal, moved (the strategy's better guess on a grown map): its give-up clock and
+  // arrival radius stay; an empty `path` is planned on the next map.
+  void MoveGoal(const Point2& goal, std::vector<Point2> path);
   void Cancel() { state_ = NavigationState::kIdle; }
 
   // Whether a fresh map should be passed to UpdateMap now.

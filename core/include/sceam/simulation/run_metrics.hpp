@@ -34,10 +34,14 @@ struct RunMetrics {
   int goals_reached = 0;
   int goals_failed = 0;
   int goals_unreachable = 0;
+  int goals_superseded = 0;
   int rooms = 0;
   int rooms_visited = 0;  // rooms where the robot stood at a reached goal or started
   std::optional<double> rooms_visited_fraction;  // none without room ground truth
   std::optional<double> viewpoint_error_mean_m;  // none without goals or viewpoints
+  // The same over the goals the strategy proposed as viewpoints (none for frontier
+  // strategies): SCEAM's predictions without its completion's frontiers.
+  std::optional<double> viewpoint_goal_error_mean_m;
   double path_repetition = 0.0;
   std::optional<double> oracle_tour_m;
   std::optional<double> oracle_ratio;

@@ -32,6 +32,7 @@ struct GoalRecord {
   double issued_s = 0.0;
   double finished_s = 0.0;
   Pose2 true_pose;  // the robot's true pose when it finished, world frame
+  GoalKind kind = GoalKind::kFrontier;
 };
 
 // One entry per plan asked for: enough to see why a run went where it did.

@@ -76,6 +76,7 @@ void VisitFields(V& v, PeakOptions& o) {
   v.Number("min_prominence_m", o.min_prominence_m, {0.0, 100.0});
   v.Number("min_depth_m", o.min_depth_m, {0.0, 100.0});
   v.Number("coverage_radius_m", o.coverage_radius_m, {0.0, 1000.0});
+  v.Number("plateau_tolerance_m", o.plateau_tolerance_m, {0.0, 100.0});
 }
 
 template <typename V>
