@@ -13,11 +13,6 @@ endif()
 # are comparable across machines; never -march=native.
 set(SCEAM_ARCH_FLAGS -march=x86-64-v3 -ffp-contract=off CACHE STRING "Target ISA flags")
 add_compile_options(${SCEAM_ARCH_FLAGS})
-# Eigen's alignment as Debian's PCL (built without AVX) has it, in every file: Eigen's
-# inline aligned_malloc and aligned_free differ with it, and the one file compiled for
-# PCL's baseline ISA (icp_scan_matcher.cpp) freed with plain free() what another file's
-# copy had allocated 32-byte aligned (ASan at -O1, where they are not inlined).
-add_compile_definitions(EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
 add_compile_options(-Wall -Wextra -Wpedantic -Werror=return-type -Werror=switch
                     -Werror=uninitialized)
 

@@ -94,7 +94,7 @@ target_include_directories(sceam_core PUBLIC include)
 target_link_libraries(sceam_core PUBLIC Eigen3::Eigen
                                   PRIVATE polyclipping PNG::PNG nlohmann_json::nlohmann_json sceam_cgal)
 # PCL (ICP) stays PRIVATE and in its one file, compiled for PCL's baseline ISA (Debian's
-# PCL is built without AVX); Eigen's alignment is PCL's everywhere (root CMakeLists.txt).
+# PCL is built without AVX; mixing Eigen alignments across that boundary crashes).
 # registration pulls in VTK as an optional dependency of pcl_2d; Debian's VTK config
 # fails without MPI and ICP needs none of it.
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
