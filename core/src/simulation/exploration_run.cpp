@@ -81,10 +81,11 @@ Result<Plan> ExplorationRun::RequestPlan() {
 }
 
 bool ExplorationRun::Decide() {
-  if (record_.decisions >= options_.max_decisions) {
-    Stop(StopReason::kDecisionCap, std::to_string(record_.decisions) + " decisions");
+  if (goal_decisions_ >= options_.max_decisions) {
+    Stop(StopReason::kDecisionCap, std::to_string(goal_decisions_) + " decisions");
     return false;
   }
+  ++goal_decisions_;
   Result<Plan> plan = RequestPlan();
   if (!plan) return false;
   if (plan->status == PlanStatus::kRobotBlocked) {
@@ -194,8 +195,7 @@ RunRecord ExplorationRun::Run() {
       Decide();
       continue;
     }
-    if (options_.retarget_period_s > 0.0 && now_s_ - last_plan_s_ >= options_.retarget_period_s &&
-        record_.decisions < options_.max_decisions) {
+    if (options_.retarget_period_s > 0.0 && now_s_ - last_plan_s_ >= options_.retarget_period_s) {
       Retarget();
       if (stopped_) break;
     }

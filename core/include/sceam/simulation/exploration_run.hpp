@@ -24,7 +24,7 @@ struct ExplorationRunOptions {
   DriveOptions drive;
   NavigatorOptions navigator;
   double max_sim_time_s = 3600.0;
-  int max_decisions = 1000;
+  int max_decisions = 1000;  // plans asked for without a goal (those while driving not counted)
   // Decisions in a row that find the robot off traversable space, each followed by a
   // turn in place (move_base's rotate recovery), before the run gives up.
   int max_blocked_decisions = 5;
@@ -71,6 +71,7 @@ class ExplorationRun {
   std::optional<PlannedGoal> goal_;
   double goal_issued_s_ = 0.0;
   double last_plan_s_ = 0.0;
+  int goal_decisions_ = 0;
   int blocked_decisions_ = 0;
   std::optional<Point2> last_instant_goal_;
   bool stopped_ = false;
