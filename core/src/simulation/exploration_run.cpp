@@ -112,11 +112,20 @@ bool ExplorationRun::Decide() {
          plan->reason.empty() ? std::string(ToString(plan->status)) : plan->reason);
     return false;
   }
-  goal_ = plan->goals.front();
-  goal_issued_s_ = now_s_;
-  navigator_.SetGoal(goal_->position, std::move(plan->path), estimate_.Translation(), now_s_,
-                     goal_->arrival_radius_m);
+  SetOut(std::move(*plan));
   return true;
+}
+
+void ExplorationRun::SetOut(Plan plan) {
+  goal_ = plan.goals.front();
+  goal_issued_s_ = now_s_;
+  navigator_.SetGoal(goal_->position, std::move(plan.path), estimate_.Translation(), now_s_,
+                     goal_->arrival_radius_m);
+}
+
+GoalRecord ExplorationRun::CurrentGoalRecord(GoalOutcome outcome, std::string reason) const {
+  return {goal_->id,      goal_->position, outcome,       std::move(reason),
+          goal_issued_s_, now_s_,          drive_.pose(), goal_->kind};
 }
 
 void ExplorationRun::Retarget() {
@@ -152,13 +161,9 @@ void ExplorationRun::Retarget() {
   // so that the robot stands in its room; a frontier gives way to a room that came into
   // view (its viewpoint), not to another frontier, so that the robot does not dither.
   if (goal_->kind == GoalKind::kViewpoint || goals.front().kind != GoalKind::kViewpoint) return;
-  record_.goals.push_back({goal_->id, goal_->position, GoalOutcome::kSuperseded,
-                           "a room came into view on the way", goal_issued_s_, now_s_,
-                           drive_.pose(), goal_->kind});
-  goal_ = goals.front();
-  goal_issued_s_ = now_s_;
-  navigator_.SetGoal(goal_->position, std::move(plan->path), estimate_.Translation(), now_s_,
-                     goal_->arrival_radius_m);
+  record_.goals.push_back(
+      CurrentGoalRecord(GoalOutcome::kSuperseded, "a room came into view on the way"));
+  SetOut(std::move(*plan));
 }
 
 void ExplorationRun::Finish(GoalOutcome outcome, std::string reason) {
@@ -173,10 +178,8 @@ void ExplorationRun::Finish(GoalOutcome outcome, std::string reason) {
   } else if (!instant) {
     last_instant_goal_.reset();
   }
-  GoalRecord record{goal_->id,      goal_->position, outcome,       reason,
-                    goal_issued_s_, now_s_,          drive_.pose(), goal_->kind};
+  record_.goals.push_back(CurrentGoalRecord(outcome, reason));
   const Result<Valid> reported = service_.ReportGoal({goal_->id, goal_->position, outcome, reason});
-  record_.goals.push_back(std::move(record));
   goal_.reset();
   navigator_.Cancel();
   if (!reported)

@@ -56,6 +56,9 @@ class ExplorationRun {
   bool Decide();
   Result<Plan> RequestPlan();
   void Retarget();
+  // Sets out for the plan's first goal, along its path.
+  void SetOut(Plan plan);
+  GoalRecord CurrentGoalRecord(GoalOutcome outcome, std::string reason) const;
   void Finish(GoalOutcome outcome, std::string reason);
   bool Advance(const DriveCommand& command);
 
