@@ -32,6 +32,9 @@ if(SCEAM_FUZZ)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The binaries find libsceam_icp.so as $ORIGIN/../lib, in the build tree and wherever bin/
+# and lib/ are copied side by side (the Docker image's /usr/local).
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 
 # Where the shared test data lives (../shared beside the checkout, in CI too).
 set(SCEAM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Shared data and anchors")

@@ -14,6 +14,8 @@ RUN bash /tmp/install-deps.sh --runtime && rm -rf /var/lib/apt/lists/* /tmp/inst
  && useradd --system --create-home --home-dir /var/lib/sceam --shell /usr/sbin/nologin sceam \
  && mkdir -p /var/lib/sceam/data && chown sceam:sceam /var/lib/sceam/data
 COPY --from=build /src/build/bin/sceamd /src/build/bin/sceam-sim /usr/local/bin/
+# The binaries look for it in $ORIGIN/../lib.
+COPY --from=build /src/build/lib/libsceam_icp.so /usr/local/lib/
 COPY --from=build /src/web_static /usr/local/share/sceam/web_static
 COPY --from=build /src/examples /usr/local/share/sceam/examples
 USER sceam

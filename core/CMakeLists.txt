@@ -1,6 +1,7 @@
 # libsceam_core: algorithms and data types, no I/O, no globals.
 # Heavy libraries are confined to single files: Clipper to polygon/polygon_ops.cpp,
-# CGAL to polygon/polygon_validation.cpp, PCL to scan_matching/icp_scan_matcher.cpp.
+# CGAL to polygon/polygon_validation.cpp, PCL to scan_matching/icp_scan_matcher.cpp (a
+# shared object of its own, see below).
 # CGAL's usage requirements (-frounding-math among them) stay on its one file.
 add_library(sceam_cgal OBJECT src/polygon/polygon_validation.cpp)
 target_include_directories(sceam_cgal PRIVATE include)
@@ -68,7 +69,6 @@ add_library(sceam_core
   src/sampling/uniform_sampler.cpp
   src/scan/laser_scan.cpp
   src/scan/scan_validation.cpp
-  src/scan_matching/icp_scan_matcher.cpp
   src/scan_matching/point_map.cpp
   src/scan_matching/scan_matcher.cpp
   src/scan_matching/scan_normals.cpp
@@ -93,17 +93,31 @@ add_library(sceam::core ALIAS sceam_core)
 target_include_directories(sceam_core PUBLIC include)
 target_link_libraries(sceam_core PUBLIC Eigen3::Eigen
                                   PRIVATE polyclipping PNG::PNG nlohmann_json::nlohmann_json sceam_cgal)
-# PCL (ICP) stays PRIVATE and in its one file, compiled for PCL's baseline ISA (Debian's
-# PCL is built without AVX; mixing Eigen alignments across that boundary crashes).
+# PCL (ICP) lives in its own shared object, compiled for PCL's baseline ISA: Debian's PCL is
+# built without AVX, and mixing Eigen alignments across that boundary crashes. It must not
+# be a file of this static library: Eigen's inline allocator differs between the two ISAs
+# (hand-made 32-byte alignment under AVX, plain malloc below), and a linker free to pick
+# one file's out-of-line copy of aligned_malloc and another's of aligned_free frees
+# memory malloc never gave (ASan's finding at clang -O1). Hidden visibility and
+# -Bsymbolic keep every Eigen and PCL template the object instantiates bound inside it;
+# only IcpScanMatcher is exported, and only std and fixed-size Eigen types cross.
 # registration pulls in VTK as an optional dependency of pcl_2d; Debian's VTK config
 # fails without MPI and ICP needs none of it.
 set(CMAKE_DISABLE_FIND_PACKAGE_VTK ON)
 find_package(PCL 1.13 REQUIRED COMPONENTS common registration kdtree search)
-target_link_libraries(sceam_core PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES}
-                                         ${PCL_KDTREE_LIBRARIES} ${PCL_SEARCH_LIBRARIES})
-set_source_files_properties(src/scan_matching/icp_scan_matcher.cpp PROPERTIES
-  # -Wno-array-bounds: GCC 12 false positive inside PCL's SVD headers.
-  COMPILE_OPTIONS "-march=x86-64;-mtune=generic;-Wno-array-bounds")
+add_library(sceam_icp SHARED src/scan_matching/icp_scan_matcher.cpp)
+set_target_properties(sceam_icp PROPERTIES
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+target_include_directories(sceam_icp PUBLIC include)
+# -Wno-array-bounds: GCC 12 false positive inside PCL's SVD headers.
+target_compile_options(sceam_icp PRIVATE -march=x86-64 -mtune=generic -Wno-array-bounds)
+target_link_options(sceam_icp PRIVATE -Wl,-Bsymbolic)
+target_link_libraries(sceam_icp PUBLIC Eigen3::Eigen
+                                PRIVATE ${PCL_COMMON_LIBRARIES} ${PCL_REGISTRATION_LIBRARIES}
+                                        ${PCL_KDTREE_LIBRARIES} ${PCL_SEARCH_LIBRARIES})
+target_link_libraries(sceam_core PUBLIC sceam_icp)
 # OSMesa (software OpenGL, no display needed) is included by render/offscreen_renderer.cpp
 # alone.
 find_package(PkgConfig REQUIRED)

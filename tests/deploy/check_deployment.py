@@ -108,10 +108,24 @@ class DockerfileTest(unittest.TestCase):
                         self.assertIn(os.path.basename(relative), executables, source)
                         self.assertTrue(os.path.exists(os.path.join(BIN, os.path.basename(relative))),
                                         f"{source}: not built in {BIN}")
+                    elif relative.startswith("build/lib/"):
+                        library = os.path.join(BIN, "..", "lib", os.path.basename(relative))
+                        self.assertTrue(os.path.exists(library), f"{source}: not built")
+                        self.assertEqual(destination, "/usr/local/lib/", "beside bin/, for $ORIGIN/../lib")
                     else:
                         self.assertTrue(os.path.exists(os.path.join(SOURCE, relative)), source)
                 elif source != ".":
                     self.assertTrue(os.path.exists(os.path.join(SOURCE, source)), source)
+
+    def test_binaries_find_the_icp_library_beside_them(self):
+        # The image copies bin/ to /usr/local/bin and lib/ to /usr/local/lib.
+        for args in self.of("COPY"):
+            for source in args.split():
+                if source.startswith("/src/build/bin/"):
+                    binary = os.path.join(BIN, os.path.basename(source))
+                    dynamic = subprocess.run(["readelf", "-d", binary], capture_output=True,
+                                             text=True, check=True).stdout
+                    self.assertIn("[$ORIGIN/../lib]", dynamic, binary)
 
     def test_runs_as_a_user_it_creates(self):
         users = self.of("USER")

@@ -1,5 +1,6 @@
 // The only file that includes PCL. It is compiled for PCL's own (baseline x86-64) ISA so
-// that Eigen's alignment assumptions match the Debian binaries it calls into.
+// that Eigen's alignment assumptions match the Debian binaries it calls into, and it is a
+// shared object of its own so that its Eigen copies never meet the AVX files' ones.
 #include "sceam/scan_matching/icp_scan_matcher.hpp"
 
 #include <pcl/point_cloud.h>

@@ -6,7 +6,8 @@
 // 2D (x, y, yaw) Gauss-Newton point-to-line step and a single-threaded 2D k-d tree (PCL's
 // FLANN tree opens an OpenMP region per query, which costs more than the query).
 // This header is PCL's firewall: only Eigen and std types cross it, and only
-// icp_scan_matcher.cpp includes PCL.
+// icp_scan_matcher.cpp includes PCL. That file is libsceam_icp.so, built with hidden
+// visibility (core/CMakeLists.txt says why); the class is its one export.
 
 #include <Eigen/Core>
 #include <memory>
@@ -53,7 +54,7 @@ struct IcpResult {
   double inlier_rms_m = 0.0;     // point-to-line residual of those inliers
 };
 
-class IcpScanMatcher {
+class __attribute__((visibility("default"))) IcpScanMatcher {
  public:
   explicit IcpScanMatcher(const IcpOptions& options = {});
   ~IcpScanMatcher();
