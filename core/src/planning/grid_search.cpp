@@ -65,9 +65,12 @@ void GridSearch::Run(Heuristic&& heuristic, Done&& done) {
     }
     for (int k = 0; k < 4; ++k) {
       const int next = cell + offsets[4 + k];
-      if (open[kBeside[k][0]] && open[kBeside[k][1]] && grid_.IsTraversable(next)) {
-        relax(cell, next, cost + kDiagonalCost);
-      }
+      const int first = kBeside[k][0], second = kBeside[k][1];
+      const bool allowed =
+          (open[first] && open[second]) ||
+          (!open[first] && !open[second] && !grid_.IsOccupied(cell + offsets[first]) &&
+           !grid_.IsOccupied(cell + offsets[second]));
+      if (allowed && grid_.IsTraversable(next)) relax(cell, next, cost + kDiagonalCost);
     }
   }
 }

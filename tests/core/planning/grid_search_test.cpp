@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 
 #include "sceam/planning/geodesic_distances.hpp"
@@ -29,6 +30,15 @@ class GridSearchTest : public ::testing::Test {
     return map;
   }
 
+  // Both straight cells beside the step open, or both blocked by the inflation alone.
+  static bool DiagonalAllowed(const TraversabilityGrid& grid, const GridCoord& a,
+                              const GridCoord& b) {
+    const GridCoord beside[2] = {{b.x, a.y}, {a.x, b.y}};
+    const bool open[2] = {grid.IsTraversable(beside[0]), grid.IsTraversable(beside[1])};
+    return (open[0] && open[1]) ||
+           (!open[0] && !open[1] && !grid.IsOccupied(beside[0]) && !grid.IsOccupied(beside[1]));
+  }
+
   // Bellman–Ford by repeated relaxation over every cell: slow and obviously right. The
   // diagonal is the search's 99/70 cell.
   static std::vector<double> Oracle(const TraversabilityGrid& grid, int source) {
@@ -44,11 +54,7 @@ class GridSearchTest : public ::testing::Test {
             for (int dx = -1; dx <= 1; ++dx) {
               const GridCoord next{x + dx, y + dy};
               if ((dx == 0 && dy == 0) || !grid.IsTraversable(next)) continue;
-              if (dx != 0 && dy != 0 &&
-                  !(grid.IsTraversable(GridCoord{x + dx, y}) &&
-                    grid.IsTraversable(GridCoord{x, y + dy}))) {
-                continue;
-              }
+              if (dx != 0 && dy != 0 && !DiagonalAllowed(grid, {x, y}, next)) continue;
               const double step = grid.resolution() * (dx != 0 && dy != 0 ? 99.0 / 70.0 : 1.0);
               if (distance[cell] + step < distance[grid.Index(next)] - 1e-12) {
                 distance[grid.Index(next)] = distance[cell] + step;
@@ -117,17 +123,63 @@ TEST_F(GridSearchTest, AStarLengthMatchesDijkstraAndNeverCrossesAnInflatedObstac
           ASSERT_TRUE(grid.IsTraversable(grid.CellAt(point))) << point.transpose();
         }
       }
-      // Steps between consecutive cells are to neighbours and never cut a corner.
+      // Steps between consecutive cells are to neighbours and never cut an obstacle's corner.
       for (std::size_t i = 0; i + 1 < path->cells.size(); ++i) {
         const GridCoord a = grid.Coord(path->cells[i]), b = grid.Coord(path->cells[i + 1]);
         ASSERT_LE(std::max(std::abs(a.x - b.x), std::abs(a.y - b.y)), 1);
         if (a.x != b.x && a.y != b.y) {
-          EXPECT_TRUE(grid.IsTraversable(GridCoord{b.x, a.y}) &&
-                      grid.IsTraversable(GridCoord{a.x, b.y}));
+          EXPECT_TRUE(DiagonalAllowed(grid, a, b));
         }
       }
     }
   }
+}
+
+// A corridor `width_m` wide along the diagonal of a 5 m square (or along x, through its
+// middle), walls everywhere else; the distance from one end to the other.
+double CorridorLength(double width_m, bool diagonal) {
+  PlanningGrid map = MakePlanningGrid(100, 100, 0.05, {0.0, 0.0}, kOccupiedCell);
+  for (int y = 0; y < 100; ++y) {
+    for (int x = 0; x < 100; ++x) {
+      const Point2 c = map.CellCenter({x, y});
+      const double off_axis =
+          diagonal ? std::abs(c.x() - c.y()) / std::sqrt(2.0) : std::abs(c.y() - 2.5);
+      if (off_axis < width_m / 2.0) map.values[map.Index({x, y})] = kFreeCell;
+    }
+  }
+  const TraversabilityGrid grid(map, PathPlanningOptions{});
+  const Point2 start = diagonal ? Point2(0.6, 0.6) : Point2(0.3, 2.5);
+  const Point2 end = diagonal ? Point2(4.4, 4.4) : Point2(4.7, 2.5);
+  const std::optional<int> from = grid.NearestTraversable(start, 0.3);
+  const std::optional<int> to = grid.NearestTraversable(end, 0.3);
+  if (!from || !to) return std::numeric_limits<double>::quiet_NaN();
+  GridSearch search(grid);
+  search.Dijkstra(*from, std::vector<int>{*to});
+  return search.Distance(*to);
+}
+
+TEST(GridSearchCorridorTest, ACorridorAt45DegreesIsAsPassableAsAnAxisAlignedOne) {
+  // 0.55 m leaves the 0.25 m inflation one planning cell at 45°, a staircase of cells
+  // that touch only at corners.
+  for (const double width_m : {0.55, 0.6, 0.7}) {
+    EXPECT_TRUE(std::isfinite(CorridorLength(width_m, /*diagonal=*/false))) << width_m;
+    EXPECT_TRUE(std::isfinite(CorridorLength(width_m, /*diagonal=*/true))) << width_m;
+  }
+}
+
+TEST(GridSearchCorridorTest, AWallOfCellsTouchingAtCornersStillSeparates) {
+  // Without inflation, so that the only thing between the halves is the wall's corners.
+  PlanningGrid map = MakePlanningGrid(40, 40, 0.1, {0.0, 0.0}, kFreeCell);
+  for (int i = 0; i < 40; ++i) map.values[map.Index({i, i})] = kOccupiedCell;
+  PathPlanningOptions options;
+  options.robot_radius_m = 0.0;
+  const TraversabilityGrid grid(map, options);
+  GridSearch search(grid);
+  const int below = grid.Index(grid.CellAt({3.0, 1.0}));
+  const int above = grid.Index(grid.CellAt({1.0, 3.0}));
+  ASSERT_TRUE(grid.IsTraversable(below) && grid.IsTraversable(above));
+  search.Dijkstra(below, std::vector<int>{above});
+  EXPECT_TRUE(std::isinf(search.Distance(above)));
 }
 
 TEST_F(GridSearchTest, WallWithoutDoorSeparatesTheRooms) {

@@ -17,14 +17,19 @@ struct GridPath {
 };
 
 // Shortest paths on a TraversabilityGrid, 8-connected: straight steps cost one cell,
-// diagonal steps 99/70 of a cell (√2 to 0.005 %), and a diagonal step is allowed only
-// when both straight cells beside it are traversable, so that no path cuts an obstacle's
-// corner. Costs are integers (70 per cell), so the priority queue is a ring of buckets
-// (Dial 1969) instead of a heap, and lengths from different searches compare exactly.
-// Dijkstra (1959) answers one-to-many questions (geodesic distances); A* (Hart, Nilsson &
-// Raphael 1968) with the octile heuristic, exact on an empty grid and so consistent,
-// answers one-to-one. Buffers are kept between searches (stamped, not cleared), so one
-// GridSearch should serve every search of a decision.
+// diagonal steps 99/70 of a cell (√2 to 0.005 %). A diagonal step is allowed when both
+// straight cells beside it are traversable, so that no path cuts an obstacle's corner, and
+// also when neither is traversable nor occupied (both inflation or unknown): a passage at
+// 45° narrowed to one cell of clearance (a corridor beside a table leg) is a staircase of
+// cells touching at corners, which no path could climb otherwise. Both ends of such a step
+// keep the robot's clearance and its middle loses at most half a diagonal; with one
+// straight cell open the path goes through it instead. Costs are integers (70 per cell),
+// so the priority queue is a ring of buckets (Dial 1969) instead of a heap, and lengths
+// from different searches compare exactly. Dijkstra (1959) answers one-to-many questions
+// (geodesic distances); A* (Hart, Nilsson & Raphael 1968) with the octile heuristic, exact
+// on an empty grid and so consistent, answers one-to-one. Buffers are kept between
+// searches (stamped, not cleared), so one GridSearch should serve every search of a
+// decision.
 class GridSearch {
  public:
   static constexpr std::uint32_t kStraightCost = 70;

@@ -44,6 +44,7 @@ class TraversabilityGrid {
   }
   // Occupied before inflation (walls, not their safety margin).
   bool IsOccupied(const GridCoord& cell) const;
+  bool IsOccupied(int index) const { return occupied_[index] != 0; }
 
   // The traversable cell nearest to `point` (by centre distance, ties in row order) no
   // farther than radius_m, or none.
