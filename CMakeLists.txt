@@ -68,4 +68,9 @@ endif()
 if(SCEAM_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
-add_subdirectory(bench)
+# The Google Benchmark programs; the sanitizer build leaves them out (timings under ASan
+# mean nothing, and they cost minutes of its build).
+option(SCEAM_BENCHMARKS "Build the benchmarks in bench/" ON)
+if(SCEAM_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -11,7 +11,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 cmake -S . -B build-asan -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g0" -DSCEAM_SANITIZE=ON -DSCEAM_FUZZ=ON -DBUILD_TESTING=ON
+  -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g0" -DSCEAM_SANITIZE=ON -DSCEAM_FUZZ=ON -DBUILD_TESTING=ON \
+  -DSCEAM_BENCHMARKS=OFF
 cmake --build build-asan -j"${SCEAM_JOBS:-$(nproc)}"
 logs="$root/build-asan/sanitizer-logs"
 rm -rf "$logs"

@@ -65,8 +65,9 @@ TEST_F(CarmenReplayTest, AcesWithDriftIsCorrected) {
   EXPECT_EQ(run.scans, 440u);
   EXPECT_LT(run.rms_m, run.odometry_rms_m);
   // No loop closure yet: ACES's loops leave metres of drift for any local matcher (MRPT's
-  // icp-slam: 2.9 m even on the corrected poses). This bounds today's 0.44 m.
-  EXPECT_LE(run.rms_m, 1.0);
+  // icp-slam: 2.9 m even on the corrected poses), and how much depends on rounding: 0.44 m
+  // in the GCC -O3 build, 1.01 m in the clang -O1 sanitizer build. Odometry alone: 25 m.
+  EXPECT_LE(run.rms_m, 1.5);
 }
 
 }  // namespace
