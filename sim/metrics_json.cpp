@@ -107,6 +107,7 @@ nlohmann::json ExperimentToJson(const ExperimentPlan& plan, const ExperimentResu
           {"counts",
            {{"scans", result.record.samples.size()},
             {"replans", result.record.replans},
+            {"backtracks", result.record.backtracks},
             {"bumps", result.record.bumps}}},
           {"goals", GoalsJson(result.record)},
           {"decision_log", DecisionsJson(result.record)},

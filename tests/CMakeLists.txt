@@ -81,6 +81,7 @@ add_executable(sim_tests
   sim/house_json_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sceam_sim_experiments GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE SCEAM_SHARED_DIR="${SCEAM_SHARED_DIR}")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
 
 # API tests: the real sceamd on 127.0.0.1 with an ephemeral port and a temporary data dir,

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "bench_runner.hpp"
+#include "experiment_inputs.hpp"
 #include "metrics_json.hpp"
 
 namespace sceam::sim {
@@ -63,6 +64,26 @@ TEST_F(ExperimentTest, SameSeedSameMetricsJsonButTheWallClock) {
   EXPECT_EQ(a["metrics"]["rooms_visited"].get<int>(), 2);
   const ExperimentResult other = RunExperiment(*plan_, Coarse(StrategyPreset::kSceam, 4));
   EXPECT_NE(WithoutWallClock(ExperimentToJson(*plan_, other)).dump(), WithoutWallClock(a).dump());
+}
+
+// A real office map (ROS map_server): nearest frontier drives into a narrow passage at
+// its west end that the map then closes behind it (every frontier left unreachable, at
+// 75 % of the area). Seed 1, planning every 2 s while driving.
+TEST(ExperimentBacktrackTest, ARobotCorneredOnItsOwnMapBacksOutTheWayItCame) {
+  const Result<ExperimentPlan> plan = LoadExperimentPlan(
+      std::string(SCEAM_SHARED_DIR) + "/data/maps/UMA_236_237/UMA_236_237.yaml", std::nullopt);
+  ASSERT_TRUE(plan) << plan.error().ToString();
+  ExperimentSettings settings;
+  settings.strategy = StrategyPreset::kNearestFrontier;
+  settings.run.retarget_period_s = 2.0;
+  const ExperimentResult backed_out = RunExperiment(*plan, settings);
+  settings.run.max_backtracks = 0;
+  const ExperimentResult cornered = RunExperiment(*plan, settings);
+  EXPECT_EQ(cornered.record.stop, StopReason::kNoReachableGoal);
+  EXPECT_LT(cornered.metrics.area_explored, 0.85);
+  EXPECT_GE(backed_out.record.backtracks, 1);
+  EXPECT_GT(backed_out.metrics.area_explored, 0.9);
+  EXPECT_LT(backed_out.record.bumps, 50);
 }
 
 TEST_F(ExperimentTest, BenchResultsDoNotDependOnTheNumberOfJobs) {

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
+
+#include "sceam/planning/grid_search.hpp"
+#include "sceam/planning/traversability_grid.hpp"
 
 namespace sceam {
 namespace {
@@ -99,6 +103,10 @@ bool ExplorationRun::Decide() {
   }
   blocked_decisions_ = 0;
   if (plan->done || plan->goals.empty()) {
+    if (plan->status == PlanStatus::kNoReachableGoal && backtracks_ < options_.max_backtracks &&
+        InPocket() && Backtrack()) {
+      return false;
+    }
     for (const DroppedGoal& dropped : plan->dropped) {
       if (dropped.reason == GoalDropReason::kUnreachable ||
           dropped.reason == GoalDropReason::kNoTraversableCell) {
@@ -113,6 +121,50 @@ bool ExplorationRun::Decide() {
     return false;
   }
   SetOut(std::move(*plan));
+  return true;
+}
+
+bool ExplorationRun::InPocket() {
+  const Result<PlanningGrid> map = service_.Occupancy();
+  if (!map) return false;
+  const PathPlanningOptions& planning = options_.navigator.planning;
+  const TraversabilityGrid grid(*map, planning);
+  const std::optional<int> robot =
+      grid.NearestTraversable(estimate_.Translation(), planning.goal_snap_radius_m);
+  if (!robot) return true;
+  GridSearch search(grid);
+  search.Dijkstra(*robot);
+  const double cell_m2 = grid.resolution() * grid.resolution();
+  return static_cast<double>(search.settled_count()) * cell_m2 < options_.pocket_area_m2;
+}
+
+bool ExplorationRun::Backtrack() {
+  if (backtracks_ == 0) way_back_sample_ = record_.samples.size();
+  std::vector<Point2> way_back{estimate_.Translation()};
+  double length_m = 0.0;
+  while (way_back_sample_ > 0 && length_m < options_.backtrack_m) {
+    const Point2 point = record_.samples[--way_back_sample_].estimate.Translation();
+    const double step_m = (point - way_back.back()).norm();
+    if (step_m < 0.05) continue;
+    length_m += step_m;
+    way_back.push_back(point);
+  }
+  // Pure pursuit stops within its slow-down ramp of the end: a shorter way would not move
+  // the robot.
+  if (length_m < options_.navigator.follower.slow_down_m) return false;
+  ++backtracks_;
+  ++record_.backtracks;
+  // Close behind the way back, not cutting its corners: it is the one way known to be free.
+  PathFollowerOptions tight = options_.navigator.follower;
+  tight.lookahead_m = 0.15;
+  PathFollower follower(tight, options_.drive);
+  follower.SetPath(std::move(way_back));
+  // Time to turn round and to drive the way at half speed.
+  const double until_s = now_s_ + 2.0 * length_m / options_.drive.max_speed_mps +
+                         std::numbers::pi / options_.drive.max_turn_rate_rad_s;
+  while (!stopped_ && now_s_ < until_s && follower.RemainingM() > 0.1) {
+    Advance(follower.Command(estimate_));
+  }
   return true;
 }
 
@@ -179,6 +231,7 @@ void ExplorationRun::Finish(GoalOutcome outcome, std::string reason) {
     last_instant_goal_.reset();
   }
   record_.goals.push_back(CurrentGoalRecord(outcome, reason));
+  if (outcome == GoalOutcome::kReached) backtracks_ = 0;
   const Result<Valid> reported = service_.ReportGoal({goal_->id, goal_->position, outcome, reason});
   goal_.reset();
   navigator_.Cancel();

@@ -29,11 +29,21 @@ struct ExplorationRunOptions {
   // turn in place (move_base's rotate recovery), before the run gives up.
   int max_blocked_decisions = 5;
   double recovery_turn_s = 2.0;
+  // A plan with nothing reachable while the robot can reach less than pocket_area_m2 of
+  // its own map means that it drove into a pocket its map closed behind it (a narrow
+  // passage whose wall came into view): it came in, so it can get out the way it came.
+  // The robot drives back backtrack_m along its trajectory, then asks again, at most
+  // max_backtracks times in a row (each further back along the way it came) without a
+  // goal reached in between.
+  int max_backtracks = 3;
+  double backtrack_m = 2.0;
+  double pocket_area_m2 = 4.0;
   // While driving, ask for a plan this often (0: only when a goal is reached or failed):
   // a viewpoint of a room seen through its door moves as the room comes into view, and
-  // the robot follows it; a frontier gives way to a room that came into view. Halves
-  // SCEAM's mean viewpoint error on generated houses (1.50 -> 1.03 m over six).
-  double retarget_period_s = 2.0;
+  // the robot follows it; a frontier gives way to a room that came into view. SCEAM's
+  // mean viewpoint error over 27 plans: 1.58 m planning on arrival, 0.84 m every 2 s,
+  // 0.69 m every 1 s, 0.63 m every 0.5 s (at twice the decisions of 1 s).
+  double retarget_period_s = 1.0;
   // A goal that moved farther than the plan's id match radius is followed to the nearest
   // goal of its kind within this distance of where it was.
   double retarget_follow_radius_m = 2.0;
@@ -61,6 +71,10 @@ class ExplorationRun {
   GoalRecord CurrentGoalRecord(GoalOutcome outcome, std::string reason) const;
   void Finish(GoalOutcome outcome, std::string reason);
   bool Advance(const DriveCommand& command);
+  // Whether the robot can reach less than pocket_area_m2 of its own map.
+  bool InPocket();
+  // Drives back along the estimated trajectory; false when there is no way back left.
+  bool Backtrack();
 
   ExplorationService& service_;
   ExplorationRunOptions options_;
@@ -76,6 +90,10 @@ class ExplorationRun {
   double last_plan_s_ = 0.0;
   int goal_decisions_ = 0;
   int blocked_decisions_ = 0;
+  int backtracks_ = 0;
+  // Where the next backtrack resumes along record_.samples (a backtrack never retraces
+  // the previous one).
+  std::size_t way_back_sample_ = 0;
   std::optional<Point2> last_instant_goal_;
   bool stopped_ = false;
   RunRecord record_;

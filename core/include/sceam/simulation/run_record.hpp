@@ -61,8 +61,9 @@ struct RunRecord {
   std::vector<GoalRecord> goals;
   std::vector<DecisionRecord> decision_log;
   int decisions = 0;
-  int replans = 0;  // navigator A* replans
-  int bumps = 0;    // motions a wall stopped
+  int replans = 0;     // navigator A* replans
+  int bumps = 0;       // motions a wall stopped
+  int backtracks = 0;  // drives back along the trajectory when nothing was reachable
   double sim_time_s = 0.0;
   double path_length_m = 0.0;  // true distance driven
   StopReason stop = StopReason::kSimTimeCap;
