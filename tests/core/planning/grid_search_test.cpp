@@ -30,7 +30,8 @@ class GridSearchTest : public ::testing::Test {
     return map;
   }
 
-  // Both straight cells beside the step open, or both blocked by the inflation alone.
+  // Both straight cells beside the step open, or both closed without being occupied
+  // (inflation or unknown), as GridSearch allows.
   static bool DiagonalAllowed(const TraversabilityGrid& grid, const GridCoord& a,
                               const GridCoord& b) {
     const GridCoord beside[2] = {{b.x, a.y}, {a.x, b.y}};
