@@ -675,7 +675,9 @@ components:
               match: {$ref: '#/components/schemas/MatchStatus'}
         nodes:
           type: array
-          description: Points along the path every mapping.trajectory.node_spacing_m.
+          description: >-
+            Points along the path every mapping.trajectory.node_spacing_m, at most one in each
+            square of half that side: a route driven again adds none.
           items: {$ref: '#/components/schemas/Point'}
     Viewpoints:
       type: object
@@ -1207,7 +1209,9 @@ paths:
       operationId: getTrajectory
       responses:
         '200':
-          description: The corrected poses and the trajectory nodes.
+          description: >-
+            The corrected poses (every scan's, read from the journal) and the trajectory
+            nodes.
           content:
             application/json: {schema: {$ref: '#/components/schemas/Trajectory'}}
         '401': {$ref: '#/components/responses/Unauthorized'}

@@ -52,6 +52,19 @@ def percentile(values, p):
     return ordered[min(len(ordered) - 1, int(math.ceil(p / 100.0 * len(ordered))) - 1)]
 
 
+def trend_per_minute(samples):
+    """The least-squares slope of (seconds, value) samples, per minute: flat is about 0."""
+    if len(samples) < 2:
+        return None
+    mean_t = sum(t for t, _ in samples) / len(samples)
+    mean_v = sum(v for _, v in samples) / len(samples)
+    spread = sum((t - mean_t) ** 2 for t, _ in samples)
+    if spread == 0:
+        return None
+    slope = sum((t - mean_t) * (v - mean_v) for t, v in samples) / spread
+    return round(slope * 60.0, 2)
+
+
 def rss_mb(pid):
     try:
         with open(f"/proc/{pid}/status") as f:
@@ -322,7 +335,9 @@ def load_trial(sceamd, seconds, rng, workdir, sessions=16, idle=8, slowloris=8, 
                     "over_100ms": sum(h > 100 for h in health_ms)},
         "rss_mb": {"max_first_half": round(max(first_half), 1) if first_half else None,
                    "max_second_half": round(max(second_half), 1) if second_half else None,
-                   "end": round(memory[-1][1], 1) if memory else None},
+                   "end": round(memory[-1][1], 1) if memory else None,
+                   "second_half_trend_mb_per_min": trend_per_minute(
+                       [(t, m) for t, m in memory if t >= half])},
         "daemon_alive": alive,
     }
 

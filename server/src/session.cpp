@@ -15,6 +15,10 @@ using session_support::Clock;
 using session_support::Pack;
 using session_support::SecondsSince;
 
+JournalPose PoseOf(const OdometryScan& input, const ScanOutcome& outcome) {
+  return {input.scan.seq, {input.scan.stamp_s, outcome.pose, outcome.status}, outcome.revision};
+}
+
 nlohmann::json EncodeOutcome(const ScanOutcome& outcome) {
   return {{"pose", EncodePose(outcome.pose)},
           {"status", ToString(outcome.status)},
@@ -44,7 +48,7 @@ Session::Session(SessionInfo info, SessionConfig config, SessionJournal& journal
 
 void Session::ResetLocked() {
   mapper_ = std::make_unique<Mapper>(config_.mapping);
-  scans_.clear();
+  last_seq_.reset();
   floor_plan_.reset();
   floor_plans_ = 0;
   scan_polygons_.reset();
@@ -111,7 +115,8 @@ Result<ScanOutcome> Session::ApplyScanLocked(const OdometryScan& input) {
   Result<ScanOutcome> outcome = mapper_->AddScan(input);
   if (outcome) {
     outcome->revision += floor_plans;
-    scans_.push_back({input.scan.seq, outcome->revision});
+    last_seq_ = input.scan.seq;
+    mapper_->KeepRecentPoses(kPosesInMemory);
   }
   metrics_.ObserveStage("scan_mapping", SecondsSince(start));
   return outcome;
@@ -119,10 +124,16 @@ Result<ScanOutcome> Session::ApplyScanLocked(const OdometryScan& input) {
 
 std::size_t Session::Replay() {
   std::lock_guard lock(mutex_);
-  return ReplayLocked();
+  // A database from before the poses table (schema 2) has none for its scans yet. Both
+  // are written in one transaction since, so a session has all its poses or none.
+  const bool fill_in_poses = journal_.PoseCount(info_.id) == 0;
+  std::vector<JournalPose> poses;
+  const std::size_t mismatches = ReplayLocked(fill_in_poses ? &poses : nullptr);
+  if (!poses.empty()) journal_.ReplacePoses(info_.id, poses);
+  return mismatches;
 }
 
-std::size_t Session::ReplayLocked() {
+std::size_t Session::ReplayLocked(std::vector<JournalPose>* poses) {
   ResetLocked();
   std::size_t mismatches = 0;
   journal_.ForEachEntry(info_.id, [&](const JournalEntry& entry) {
@@ -154,6 +165,7 @@ std::size_t Session::ReplayLocked() {
     if (!outcome || EncodeOutcome(*outcome) != nlohmann::json::from_msgpack(entry.outcome)) {
       ++mismatches;
     }
+    if (outcome && poses) poses->push_back(PoseOf(request.input, *outcome));
   });
   metrics_.AddReplayMismatches(mismatches);
   return mismatches;
@@ -178,8 +190,7 @@ FloorPlanResult Session::PutFloorPlan(FloorPlanUpload upload) {
 std::vector<bool> Session::PlanBatchLocked(std::vector<ScanRequest>& scans,
                                            std::vector<ScanAck>& acks) const {
   std::vector<bool> is_new(scans.size(), false);
-  std::optional<std::uint64_t> last =
-      scans_.empty() ? std::nullopt : std::optional(scans_.back().seq);
+  std::optional<std::uint64_t> last = last_seq_;
   for (std::size_t i = 0; i < scans.size(); ++i) {
     LaserScan& scan = scans[i].input.scan;
     if (!scans[i].has_seq) scan.seq = last ? *last + 1 : 0;
@@ -188,17 +199,20 @@ std::vector<bool> Session::PlanBatchLocked(std::vector<ScanRequest>& scans,
       last = scan.seq;
       continue;
     }
-    const auto it =
-        std::lower_bound(scans_.begin(), scans_.end(), scan.seq,
-                         [](const ScanRecord& r, std::uint64_t seq) { return r.seq < seq; });
-    if (it == scans_.end() || it->seq != scan.seq) {
+    std::optional<JournalPose> applied;
+    try {
+      applied = journal_.FindPose(info_.id, scan.seq);
+    } catch (const std::exception& error) {
+      throw ApiError::Unavailable(std::string("the scan's acknowledgement could not be read: ") +
+                                  error.what());
+    }
+    if (!applied) {
       throw ApiError::Conflict("seq-backwards",
                                std::to_string(scan.seq) + " is not above the last seq (" +
                                    std::to_string(*last) + ") and was never applied",
                                scans[i].path.empty() ? "seq" : scans[i].path + ".seq");
     }
-    const TrajectoryPose& pose = mapper_->trajectory().poses()[it - scans_.begin()];
-    acks[i] = {scan.seq, pose.pose, pose.status, it->revision, true};
+    acks[i] = {scan.seq, applied->pose.pose, applied->pose.status, applied->revision, true};
   }
   return is_new;
 }
@@ -218,7 +232,8 @@ ScanBatchResult Session::AddScans(std::vector<ScanRequest> scans) {
     }
     acks[i] = {scans[i].input.scan.seq, outcome->pose, outcome->status, outcome->revision, false};
     entries.push_back({JournalEntry::Kind::kScan, scans[i].input.scan.seq,
-                       Pack(EncodeScan(scans[i].input)), Pack(EncodeOutcome(*outcome))});
+                       Pack(EncodeScan(scans[i].input)), Pack(EncodeOutcome(*outcome)),
+                       PoseOf(scans[i].input, *outcome)});
   }
   if (!entries.empty()) {
     const auto start = Clock::now();

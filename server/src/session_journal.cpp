@@ -22,7 +22,56 @@ CREATE TABLE IF NOT EXISTS entries (
   outcome BLOB NOT NULL
 );
 CREATE INDEX IF NOT EXISTS entries_by_session ON entries (session_id, ordinal);
+CREATE TABLE IF NOT EXISTS poses (
+  session_id TEXT NOT NULL REFERENCES sessions(id) ON DELETE CASCADE,
+  seq INTEGER NOT NULL,
+  stamp REAL NOT NULL,
+  x REAL NOT NULL,
+  y REAL NOT NULL,
+  theta REAL NOT NULL,
+  match TEXT NOT NULL,
+  revision INTEGER NOT NULL,
+  PRIMARY KEY (session_id, seq)
+) WITHOUT ROWID;
 )sql";
+
+constexpr const char* kInsertPose =
+    "INSERT INTO poses (session_id, seq, stamp, x, y, theta, match, revision) "
+    "VALUES (?, ?, ?, ?, ?, ?, ?, ?)";
+constexpr const char* kPoseColumns = "seq, stamp, x, y, theta, match, revision";
+
+MatchStatus MatchStatusFromName(const std::string& name) {
+  for (MatchStatus status : {MatchStatus::kMatched, MatchStatus::kFirstScan, MatchStatus::kDisabled,
+                             MatchStatus::kTooFewPoints, MatchStatus::kNotConverged,
+                             MatchStatus::kRejectedFitness, MatchStatus::kRejectedCorrection}) {
+    if (name == ToString(status)) return status;
+  }
+  throw std::runtime_error("journal: unknown match status '" + name + "'");
+}
+
+void BindPose(SqliteStatement& insert, const std::string& session_id, const JournalPose& pose) {
+  insert.Reset();
+  insert.Bind(1, session_id)
+      .Bind(2, static_cast<std::int64_t>(pose.seq))
+      .BindReal(3, pose.pose.stamp_s)
+      .BindReal(4, pose.pose.pose.x)
+      .BindReal(5, pose.pose.pose.y)
+      .BindReal(6, pose.pose.pose.theta)
+      .Bind(7, ToString(pose.pose.status))
+      .Bind(8, static_cast<std::int64_t>(pose.revision));
+  insert.Step();
+}
+
+// Columns as kPoseColumns lists them.
+JournalPose ReadPose(const SqliteStatement& row) {
+  JournalPose pose;
+  pose.seq = static_cast<std::uint64_t>(row.Integer(0));
+  pose.pose.stamp_s = row.Real(1);
+  pose.pose.pose = {row.Real(2), row.Real(3), row.Real(4)};
+  pose.pose.status = MatchStatusFromName(row.Text(5));
+  pose.revision = static_cast<std::uint64_t>(row.Integer(6));
+  return pose;
+}
 
 const char* KindName(JournalEntry::Kind kind) {
   switch (kind) {
@@ -78,7 +127,8 @@ SessionJournal::SessionJournal(const std::filesystem::path& file, Sync sync)
     : connection_(file.string()),
       insert_entry_(Initialise(connection_, sync).handle(),
                     "INSERT INTO entries (session_id, kind, seq, payload, outcome) "
-                    "VALUES (?, ?, ?, ?, ?)") {}
+                    "VALUES (?, ?, ?, ?, ?)"),
+      insert_pose_(connection_.handle(), kInsertPose) {}
 
 void SessionJournal::CreateSession(const SessionRecord& record) {
   std::lock_guard lock(mutex_);
@@ -93,6 +143,7 @@ void SessionJournal::CreateSession(const SessionRecord& record) {
 void SessionJournal::DeleteSession(const std::string& id) {
   std::lock_guard lock(mutex_);
   SqliteTransaction transaction(connection_);
+  connection_.Prepare("DELETE FROM poses WHERE session_id = ?").Bind(1, id).Step();
   connection_.Prepare("DELETE FROM entries WHERE session_id = ?").Bind(1, id).Step();
   connection_.Prepare("DELETE FROM sessions WHERE id = ?").Bind(1, id).Step();
   transaction.Commit();
@@ -111,8 +162,10 @@ void SessionJournal::Append(const std::string& session_id, std::span<const Journ
     }
     insert_entry_.BindBlob(4, entry.payload).BindBlob(5, entry.outcome);
     insert_entry_.Step();
+    if (entry.pose) BindPose(insert_pose_, session_id, *entry.pose);
   }
   insert_entry_.Reset();
+  insert_pose_.Reset();
   transaction.Commit();
 }
 
@@ -141,6 +194,42 @@ void SessionJournal::ForEachEntry(const std::string& session_id,
     entry.outcome = select.Blob(3);
     visit(entry);
   }
+}
+
+std::optional<JournalPose> SessionJournal::FindPose(const std::string& session_id,
+                                                    std::uint64_t seq) {
+  std::lock_guard lock(mutex_);
+  SqliteStatement select = connection_.Prepare(std::string("SELECT ") + kPoseColumns +
+                                               " FROM poses WHERE session_id = ? AND seq = ?");
+  select.Bind(1, session_id).Bind(2, static_cast<std::int64_t>(seq));
+  if (!select.Step()) return std::nullopt;
+  return ReadPose(select);
+}
+
+void SessionJournal::ForEachPose(const std::string& session_id,
+                                 const std::function<void(const JournalPose&)>& visit) {
+  std::lock_guard lock(mutex_);
+  SqliteStatement select = connection_.Prepare(std::string("SELECT ") + kPoseColumns +
+                                               " FROM poses WHERE session_id = ? ORDER BY seq");
+  select.Bind(1, session_id);
+  while (select.Step()) visit(ReadPose(select));
+}
+
+std::size_t SessionJournal::PoseCount(const std::string& session_id) {
+  std::lock_guard lock(mutex_);
+  SqliteStatement count = connection_.Prepare("SELECT COUNT(*) FROM poses WHERE session_id = ?");
+  count.Bind(1, session_id).Step();
+  return static_cast<std::size_t>(count.Integer(0));
+}
+
+void SessionJournal::ReplacePoses(const std::string& session_id,
+                                  std::span<const JournalPose> poses) {
+  std::lock_guard lock(mutex_);
+  SqliteTransaction transaction(connection_);
+  connection_.Prepare("DELETE FROM poses WHERE session_id = ?").Bind(1, session_id).Step();
+  for (const JournalPose& pose : poses) BindPose(insert_pose_, session_id, pose);
+  insert_pose_.Reset();
+  transaction.Commit();
 }
 
 }  // namespace sceam::server

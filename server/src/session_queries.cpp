@@ -26,7 +26,7 @@ SessionSummary Session::Summary() const {
   if (summary.scan_count > 0) {
     summary.free_area_m2 = mapper_->grid().FreeAreaM2();
     summary.pose = mapper_->trajectory().poses().back().pose;
-    summary.last_seq = scans_.back().seq;
+    summary.last_seq = last_seq_;
   } else if (floor_plan_) {
     summary.free_area_m2 = Area(*floor_plan_);
   }
@@ -93,9 +93,16 @@ TrajectoryView Session::TrajectoryPoses() const {
   std::lock_guard lock(mutex_);
   TrajectoryView view;
   view.revision = RevisionLocked();
-  view.seqs.reserve(scans_.size());
-  for (const ScanRecord& record : scans_) view.seqs.push_back(record.seq);
-  view.poses = mapper_->trajectory().poses();
+  view.seqs.reserve(mapper_->scan_count());
+  view.poses.reserve(mapper_->scan_count());
+  try {
+    journal_.ForEachPose(info_.id, [&](const JournalPose& pose) {
+      view.seqs.push_back(pose.seq);
+      view.poses.push_back(pose.pose);
+    });
+  } catch (const std::exception& error) {
+    throw ApiError::Unavailable(std::string("the trajectory could not be read: ") + error.what());
+  }
   view.nodes = mapper_->trajectory().nodes();
   view.length_m = mapper_->trajectory().LengthM();
   return view;

@@ -35,6 +35,11 @@ SqliteStatement& SqliteStatement::Bind(int index, std::int64_t value) {
   return *this;
 }
 
+SqliteStatement& SqliteStatement::BindReal(int index, double value) {
+  if (sqlite3_bind_double(statement_, index, value) != SQLITE_OK) Throw(db_, "bind");
+  return *this;
+}
+
 SqliteStatement& SqliteStatement::BindNull(int index) {
   if (sqlite3_bind_null(statement_, index) != SQLITE_OK) Throw(db_, "bind");
   return *this;
@@ -76,6 +81,8 @@ std::optional<std::int64_t> SqliteStatement::OptionalInteger(int column) const {
   if (sqlite3_column_type(statement_, column) == SQLITE_NULL) return std::nullopt;
   return Integer(column);
 }
+
+double SqliteStatement::Real(int column) const { return sqlite3_column_double(statement_, column); }
 
 std::vector<std::uint8_t> SqliteStatement::Blob(int column) const {
   const auto* data = static_cast<const std::uint8_t*>(sqlite3_column_blob(statement_, column));

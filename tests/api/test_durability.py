@@ -5,6 +5,7 @@ import http.client
 import json
 import os
 import shutil
+import sqlite3
 import tempfile
 import threading
 import unittest
@@ -116,6 +117,40 @@ class DurabilityTest(unittest.TestCase):
                 self.assertEqual(snapshot(client), before)
                 ids = {s["id"] for s in client.get("/v1/sessions").json()["sessions"]}
                 self.assertEqual(ids, {mapped, planned})
+
+    def test_the_journal_serves_poses_the_daemon_no_longer_keeps_in_memory(self):
+        client = self.daemon.client()
+        sid = client.create_session(name="long")
+        scans = cached_stream(200)
+        acks = []
+        for start in range(0, 200, 25):
+            acks += client.post(f"/v1/sessions/{sid}/scans",
+                                {"scans": scans[start:start + 25]}).json()["scans"]
+        trajectory = client.get(f"/v1/sessions/{sid}/trajectory").json()
+        self.assertEqual([p["seq"] for p in trajectory["poses"]], list(range(200)))
+        self.assertEqual([p["x"] for p in trajectory["poses"]], [a["pose"]["x"] for a in acks])
+
+        def retried(seq):
+            answer = client.post(f"/v1/sessions/{sid}/scans", {"scans": [scans[seq]]}).json()
+            self.assertEqual(answer["duplicates"], 1)
+            return answer["scans"][0]
+
+        for seq in (0, 5, 199):
+            self.assertEqual(retried(seq), dict(acks[seq], duplicate=True))
+        # A database from before the poses table (schema 2): its sessions fill theirs in.
+        self.daemon.stop()
+        database = sqlite3.connect(os.path.join(self.daemon.data_dir, "sceam.db"))
+        with database:
+            database.execute("DELETE FROM poses")
+            database.execute("UPDATE schema_version SET version = 2")
+        database.close()
+        self.daemon.start()
+        client = self.daemon.client()
+        self.assertEqual(client.get(f"/v1/sessions/{sid}/trajectory").json(), trajectory)
+        self.assertEqual(retried(5), dict(acks[5], duplicate=True))
+        database = sqlite3.connect(os.path.join(self.daemon.data_dir, "sceam.db"))
+        self.assertEqual(database.execute("SELECT version FROM schema_version").fetchall(), [(3,)])
+        database.close()
 
     def test_a_second_daemon_on_the_same_data_dir_refuses_to_start(self):
         second = Daemon(self.daemon.data_dir)

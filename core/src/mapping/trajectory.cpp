@@ -8,10 +8,34 @@ namespace sceam {
 
 Trajectory::Trajectory(const TrajectoryOptions& options) : options_(options) {}
 
+void Trajectory::AddNode(const Point2& position) {
+  if (options_.node_spacing_m > 0.0) {
+    // Half tau: two nodes a whole tau apart never share a cell, so a first pass keeps all.
+    const double cell_m = options_.node_spacing_m / 2.0;
+    const auto cell = [&](double metres) {
+      // Clamped so that no finite coordinate overflows the cast.
+      const double index = std::clamp(std::floor(metres / cell_m), -2.0e9, 2.0e9);
+      return static_cast<std::uint32_t>(static_cast<std::int32_t>(index));
+    };
+    const std::uint64_t key =
+        (std::uint64_t{cell(position.x())} << 32) | std::uint64_t{cell(position.y())};
+    if (!node_cells_.insert(key).second) return;
+  }
+  nodes_.push_back(position);
+}
+
+void Trajectory::KeepRecentPoses(std::size_t count) {
+  count = std::max<std::size_t>(count, 1);
+  if (poses_.size() < 2 * count) return;
+  const std::size_t forget = poses_.size() - count;
+  poses_.erase(poses_.begin(), poses_.begin() + static_cast<std::ptrdiff_t>(forget));
+  forgotten_poses_ += forget;
+}
+
 void Trajectory::Append(double stamp_s, const Pose2& pose, MatchStatus status) {
   const Point2 position = pose.Translation();
-  if (poses_.empty()) {
-    nodes_.push_back(position);
+  if (pose_count() == 0) {
+    AddNode(position);
     to_next_node_m_ = options_.node_spacing_m;
   } else {
     const Point2 previous = poses_.back().pose.Translation();
@@ -20,7 +44,7 @@ void Trajectory::Append(double stamp_s, const Pose2& pose, MatchStatus status) {
       // Nodes fall every node_spacing_m of path, wherever that is along this step.
       double along = to_next_node_m_;
       while (along <= step) {
-        nodes_.push_back(previous + (position - previous) * (along / step));
+        AddNode(previous + (position - previous) * (along / step));
         along += options_.node_spacing_m;
       }
       to_next_node_m_ = along - step;

@@ -64,6 +64,8 @@ class Mapper {
 
   const OccupancyGrid& grid() const { return grid_; }
   const Trajectory& trajectory() const { return trajectory_; }
+  // See Trajectory::KeepRecentPoses; scan_count() still counts every scan.
+  void KeepRecentPoses(std::size_t count) { trajectory_.KeepRecentPoses(count); }
   // Brings the polygon map up to date (lazily: keyframes are united when asked for).
   const MultiPolygon& Polygons() { return polygon_map_.Polygons(); }
   const PolygonMap& polygon_map() const { return polygon_map_; }
@@ -71,7 +73,7 @@ class Mapper {
   const MapperOptions& options() const { return options_; }
 
   std::uint64_t revision() const { return revision_; }
-  std::size_t scan_count() const { return trajectory_.poses().size(); }
+  std::size_t scan_count() const { return trajectory_.pose_count(); }
   std::size_t rejected_matches() const { return rejected_matches_; }
 
  private:

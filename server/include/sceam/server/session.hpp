@@ -99,10 +99,9 @@ class Session {
   SessionEvents& events() { return events_; }
 
  private:
-  struct ScanRecord {
-    std::uint64_t seq;
-    std::uint64_t revision;
-  };
+  // The corrected poses kept in memory (the last one serves decisions and the summary);
+  // the journal has every one.
+  static constexpr std::size_t kPosesInMemory = 64;
 
   struct DecisionInputs {
     std::uint64_t revision = 0;
@@ -131,7 +130,8 @@ class Session {
   // backwards (in the request, or against the session).
   std::vector<bool> PlanBatchLocked(std::vector<ScanRequest>& scans,
                                     std::vector<ScanAck>& acks) const;
-  std::size_t ReplayLocked();
+  // Fills `poses`, when given, with every scan's acknowledgement as replayed.
+  std::size_t ReplayLocked(std::vector<JournalPose>* poses = nullptr);
 
   const SessionInfo info_;
   const SessionConfig config_;
@@ -141,7 +141,7 @@ class Session {
   mutable std::mutex mutex_;
   bool closed_ = false;
   std::unique_ptr<Mapper> mapper_;
-  std::vector<ScanRecord> scans_;  // seq strictly increasing; index = trajectory index
+  std::optional<std::uint64_t> last_seq_;
   std::shared_ptr<const MultiPolygon> floor_plan_;
   std::uint64_t floor_plans_ = 0;
   std::shared_ptr<const MultiPolygon> scan_polygons_;  // mapper's polygons at...

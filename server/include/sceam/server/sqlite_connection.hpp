@@ -23,6 +23,7 @@ class SqliteStatement {
 
   SqliteStatement& Bind(int index, std::string_view text);
   SqliteStatement& Bind(int index, std::int64_t value);
+  SqliteStatement& BindReal(int index, double value);
   SqliteStatement& BindNull(int index);
   SqliteStatement& BindBlob(int index, std::span<const std::uint8_t> bytes);
 
@@ -32,6 +33,7 @@ class SqliteStatement {
   std::string Text(int column) const;
   std::int64_t Integer(int column) const;
   std::optional<std::int64_t> OptionalInteger(int column) const;
+  double Real(int column) const;
   std::vector<std::uint8_t> Blob(int column) const;
 
  private:
