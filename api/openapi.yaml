@@ -265,7 +265,12 @@ components:
             start_search_radius_m: {type: number, minimum: 0, maximum: 100}
         potential_scale: {type: number, minimum: 0, maximum: 1000000}
         gain_scale: {type: number, minimum: 0, maximum: 1000000}
-        goal_cell: {type: string, enum: [closest, middle]}
+        goal_cell:
+          type: string
+          enum: [closest, middle]
+          description: >-
+            Where on a frontier to go. A middle that cannot be reached (a doorway seen
+            edge-on) falls back to the frontier's cell closest to the robot.
     CellThresholds:
       type: object
       additionalProperties: false

@@ -86,6 +86,23 @@ TEST(ExperimentBacktrackTest, ARobotCorneredOnItsOwnMapBacksOutTheWayItCame) {
   EXPECT_LT(backed_out.record.bumps, 50);
 }
 
+// Generated house 13: the corridor's last door is seen only edge-on, and the middle of
+// the frontier behind it, a streak of free cells through the doorway, has no room for the
+// robot. SCEAM's completion goes to the frontier's reachable end instead (it stopped at
+// 87.7 % of the area without that fallback).
+TEST(ExperimentFallbackTest, ARoomGlimpsedEdgeOnThroughItsDoorIsStillExplored) {
+  HouseOptions house;
+  house.rooms = 10;
+  house.seed = 13;
+  const ExperimentPlan plan = GeneratedExperimentPlan(house);
+  ExperimentSettings settings;
+  settings.strategy = StrategyPreset::kSceam;
+  const ExperimentResult result = RunExperiment(plan, settings);
+  EXPECT_EQ(result.record.stop, StopReason::kExplored);
+  EXPECT_GT(result.metrics.area_explored, 0.98);
+  EXPECT_EQ(result.metrics.rooms_visited, result.metrics.rooms);
+}
+
 TEST_F(ExperimentTest, BenchResultsDoNotDependOnTheNumberOfJobs) {
   BenchSpec spec;
   spec.strategies = {StrategyPreset::kNearestFrontier, StrategyPreset::kSceam};

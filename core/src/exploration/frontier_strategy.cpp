@@ -22,7 +22,9 @@ Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyS
     const GridCoord cell =
         frontier_.goal_cell == FrontierGoalCell::kClosest ? frontier.closest : frontier.middle;
     const Point2 position = view.grid.CellCenter(cell);
-    candidates.push_back({position, 0.0, frontier.size_m});
+    GoalCandidate candidate{position, 0.0, frontier.size_m};
+    if (cell != frontier.closest) candidate.fallback = view.grid.CellCenter(frontier.closest);
+    candidates.push_back(candidate);
     plan.candidates.push_back(position);
   }
   plan.remaining = plan.candidates;

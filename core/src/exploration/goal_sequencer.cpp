@@ -22,6 +22,7 @@ struct Resolved {
   PlannedGoal goal;
   int cell = 0;
   double gain = 0.0;
+  std::optional<int> fallback_cell;
 };
 
 // Region, blacklist, snapping, duplicates and reachability, in that order; the kept goals
@@ -44,8 +45,11 @@ std::vector<Resolved> Resolve(std::span<const GoalCandidate> candidates,
       drop(GoalDropReason::kBlacklisted);
       continue;
     }
-    const std::optional<int> cell =
-        grid.NearestTraversable(candidate.position, options.paths.goal_snap_radius_m);
+    const double snap_m = options.paths.goal_snap_radius_m;
+    const std::optional<int> fallback_cell =
+        candidate.fallback ? grid.NearestTraversable(*candidate.fallback, snap_m) : std::nullopt;
+    std::optional<int> cell = grid.NearestTraversable(candidate.position, snap_m);
+    if (!cell && fallback_cell) cell = fallback_cell;
     if (!cell) {
       drop(GoalDropReason::kNoTraversableCell);
       continue;
@@ -55,7 +59,7 @@ std::vector<Resolved> Resolve(std::span<const GoalCandidate> candidates,
                                   .score = candidate.score,
                                   .arrival_radius_m = candidate.arrival_radius_m,
                                   .kind = candidate.kind},
-                      *cell, candidate.gain};
+                      *cell, candidate.gain, fallback_cell != cell ? fallback_cell : std::nullopt};
     const auto [it, inserted] = by_cell.try_emplace(*cell, snapped.size());
     if (inserted) {
       snapped.push_back(resolved);
@@ -67,11 +71,19 @@ std::vector<Resolved> Resolve(std::span<const GoalCandidate> candidates,
     }
   }
   std::vector<int> cells;
-  for (const Resolved& resolved : snapped) cells.push_back(resolved.cell);
+  for (const Resolved& resolved : snapped) {
+    cells.push_back(resolved.cell);
+    if (resolved.fallback_cell) cells.push_back(*resolved.fallback_cell);
+  }
   if (!cells.empty()) search.Dijkstra(robot_cell, cells);
   std::vector<Resolved> reachable;
   for (Resolved& resolved : snapped) {
     resolved.goal.distance_m = search.Distance(resolved.cell);
+    if (!std::isfinite(resolved.goal.distance_m) && resolved.fallback_cell) {
+      resolved.cell = *resolved.fallback_cell;
+      resolved.goal.position = grid.CellCenter(resolved.cell);
+      resolved.goal.distance_m = search.Distance(resolved.cell);
+    }
     if (std::isfinite(resolved.goal.distance_m)) {
       reachable.push_back(resolved);
     } else {

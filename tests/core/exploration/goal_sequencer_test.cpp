@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "decision_fixtures.hpp"
 
 namespace sceam {
@@ -61,6 +64,34 @@ TEST_F(GoalSequencerTest, EveryDroppedGoalSaysWhy) {
                          GoalDropReason::kOutsideRegion, GoalDropReason::kBlacklisted,
                          GoalDropReason::kNoTraversableCell, GoalDropReason::kDuplicate,
                          GoalDropReason::kUnreachable}));
+}
+
+TEST_F(GoalSequencerTest, AGoalThatCannotBeReachedGoesToItsFallback) {
+  GoalCandidate in_store_room{{9.0, 5.0}, 1.0, 0.0};
+  in_store_room.fallback = Point2(7.0, 5.0);  // outside the store room's wall
+  GoalCandidate in_the_wall{{5.0, 6.3}, 1.0, 0.0};
+  in_the_wall.fallback = Point2(5.0, 5.0);
+  GoalCandidate nowhere{{9.0, 4.5}, 1.0, 0.0};
+  nowhere.fallback = Point2(9.5, 5.5);  // in the store room too
+  options_.paths.goal_snap_radius_m = 0.3;
+  const Plan plan = Sequence({in_store_room, in_the_wall, nowhere});
+  ASSERT_EQ(plan.goals.size(), 2u);
+  std::vector<Point2> positions;
+  for (const PlannedGoal& goal : plan.goals) {
+    positions.push_back(goal.position);
+    EXPECT_TRUE(std::isfinite(goal.distance_m));
+  }
+  std::sort(positions.begin(), positions.end(),
+            [](const Point2& a, const Point2& b) { return a.x() < b.x(); });
+  EXPECT_LT((positions[0] - Point2(5.0, 5.0)).norm(), 0.1);  // a cell centre
+  EXPECT_LT((positions[1] - Point2(7.0, 5.0)).norm(), 0.1);
+  ASSERT_EQ(plan.dropped.size(), 1u);
+  EXPECT_EQ(plan.dropped[0].position, Point2(9.0, 4.5));
+  EXPECT_EQ(plan.dropped[0].reason, GoalDropReason::kUnreachable);
+  // Without their fallbacks the first two are dropped.
+  in_store_room.fallback.reset();
+  in_the_wall.fallback.reset();
+  EXPECT_TRUE(Sequence({in_store_room, in_the_wall}).goals.empty());
 }
 
 TEST_F(GoalSequencerTest, RobotOffTheFreeSpaceIsReportedNotDone) {

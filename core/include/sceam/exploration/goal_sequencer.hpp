@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <span>
 
 #include "sceam/exploration/goal_planning_options.hpp"
@@ -17,6 +18,9 @@ struct GoalCandidate {
   double gain = 0.0;   // for kLowestCost: what visiting it is worth (frontier size, metres)
   double arrival_radius_m = 0.3;  // copied to the PlannedGoal
   GoalKind kind = GoalKind::kFrontier;
+  // Where to go instead when `position` is not reachable (a frontier's middle, seen
+  // through a doorway edge-on, can lie in a streak of free cells no robot fits in).
+  std::optional<Point2> fallback;
 };
 
 // kShortestOpenPath visits every goal in the order of the shortest open path from the
