@@ -1,5 +1,7 @@
 #include "sceam/exploration/frontier_strategy.hpp"
 
+#include <string>
+
 #include "sceam/exploration/goal_sequencer.hpp"
 #include "sceam/frontier/wavefront_frontier_detector.hpp"
 
@@ -18,12 +20,23 @@ Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyS
   WavefrontFrontierDetector detector(frontier_.detection);
   const std::vector<Frontier> frontiers = detector.Detect(view.grid, robot.Translation());
   std::vector<GoalCandidate> candidates;
+  std::size_t stood_at = 0;
   for (const Frontier& frontier : frontiers) {
     const GridCoord cell =
         frontier_.goal_cell == FrontierGoalCell::kClosest ? frontier.closest : frontier.middle;
     const Point2 position = view.grid.CellCenter(cell);
+    // The robot stood there and the frontier stayed (unknown cells no beam can reach from
+    // there, a ray shadow): going back cannot clear it either.
+    if (state.WasReachedNear(position, goals_.blacklist_radius_m)) {
+      plan.dropped.push_back({position, GoalDropReason::kBlacklisted});
+      ++stood_at;
+      continue;
+    }
     GoalCandidate candidate{position, 0.0, frontier.size_m};
-    if (cell != frontier.closest) candidate.fallback = view.grid.CellCenter(frontier.closest);
+    const Point2 closest = view.grid.CellCenter(frontier.closest);
+    if (cell != frontier.closest && !state.WasReachedNear(closest, goals_.blacklist_radius_m)) {
+      candidate.fallback = closest;
+    }
     candidates.push_back(candidate);
     plan.candidates.push_back(position);
   }
@@ -33,6 +46,9 @@ Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyS
     plan.status = PlanStatus::kExplored;
     plan.done = true;
     plan.reason = "no frontier reachable from the robot is left";
+    if (stood_at > 0) {
+      plan.reason += " (" + std::to_string(stood_at) + " more where the robot stood already)";
+    }
     state.AssignIds(plan.goals, goals_.id_match_radius_m);
     return plan;
   }

@@ -43,6 +43,12 @@ bool StrategyState::IsBlacklisted(const Point2& point, double radius_m) const {
   });
 }
 
+bool StrategyState::WasReachedNear(const Point2& point, double radius_m) const {
+  return std::any_of(reached_goals.begin(), reached_goals.end(), [&](const Point2& reached) {
+    return (reached - point).squaredNorm() <= radius_m * radius_m;
+  });
+}
+
 void StrategyState::AssignIds(std::vector<PlannedGoal>& goals, double match_radius_m) {
   // (distance, goal, issued) for every pair close enough, closest first.
   std::vector<std::tuple<double, std::size_t, std::size_t>> pairs;

@@ -45,6 +45,24 @@ TEST_F(FrontierStrategyTest, NearestFrontierGoesToTheCrateFirst) {
   EXPECT_FALSE(plan.visibility_mesh.has_value());
 }
 
+TEST_F(FrontierStrategyTest, AFrontierThatStayedWhereTheRobotStoodIsNotAGoalAgain) {
+  const Plan first = Decide(FrontierStrategyOptions::NearestFrontier());
+  ASSERT_EQ(first.goals.size(), 2u);
+  ASSERT_TRUE(state_.Report(first.goals[0].id, std::nullopt, true));  // the crate's
+  const Plan second = Decide(FrontierStrategyOptions::NearestFrontier());
+  ASSERT_EQ(second.goals.size(), 1u);
+  EXPECT_GT(second.goals[0].position.x(), 6.0);
+  ASSERT_EQ(second.dropped.size(), 1u);
+  EXPECT_EQ(second.dropped[0].reason, GoalDropReason::kBlacklisted);
+  EXPECT_TRUE(NearCrate(second.dropped[0].position));
+  ASSERT_TRUE(state_.Report(second.goals[0].id, std::nullopt, true));
+  const Plan third = Decide(FrontierStrategyOptions::NearestFrontier());
+  EXPECT_TRUE(third.done);
+  EXPECT_EQ(third.status, PlanStatus::kExplored);
+  EXPECT_EQ(third.reason,
+            "no frontier reachable from the robot is left (2 more where the robot stood already)");
+}
+
 TEST_F(FrontierStrategyTest, InformationGreedyGoesToTheWidestFrontier) {
   const Plan plan = Decide(FrontierStrategyOptions::InformationGreedy());
   ASSERT_EQ(plan.goals.size(), 2u);

@@ -37,6 +37,8 @@ struct StrategyState {
   bool Report(std::uint64_t id, const std::optional<Point2>& position, bool reached);
 
   bool IsBlacklisted(const Point2& point, double radius_m) const;
+  // Whether a goal reported reached lies within radius_m of `point`.
+  bool WasReachedNear(const Point2& point, double radius_m) const;
 
   // Gives each goal the id of the last plan's goal within match_radius_m (closest pairs
   // first, one to one), or a new id, and remembers these goals as issued.
