@@ -20,7 +20,7 @@ struct GoalCandidate {
   GoalKind kind = GoalKind::kFrontier;
   // Where to go instead when `position` is not reachable (a frontier's middle, seen
   // through a doorway edge-on, can lie in a streak of free cells no robot fits in).
-  std::optional<Point2> fallback;
+  std::optional<Point2> fallback = std::nullopt;
 };
 
 // kShortestOpenPath visits every goal in the order of the shortest open path from the

@@ -42,10 +42,10 @@ struct JournalEntry {
   enum class Kind { kFloorPlan, kScan, kPlan, kGoalResult };
 
   Kind kind = Kind::kScan;
-  std::optional<std::uint64_t> seq;   // scans only
-  std::vector<std::uint8_t> payload;  // MessagePack of the canonical JSON input
-  std::vector<std::uint8_t> outcome;  // MessagePack of what applying it produced
-  std::optional<JournalPose> pose;    // scans only
+  std::optional<std::uint64_t> seq;                // scans only
+  std::vector<std::uint8_t> payload;               // MessagePack of the canonical JSON input
+  std::vector<std::uint8_t> outcome;               // MessagePack of what applying it produced
+  std::optional<JournalPose> pose = std::nullopt;  // scans only
 };
 
 class SessionJournal {
