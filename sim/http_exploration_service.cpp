@@ -15,16 +15,10 @@ namespace {
 // A decision on a large map can take long; a scan or a map fetch is quick.
 constexpr int kReadTimeoutS = 600;
 
-constexpr MatchStatus kMatchStatuses[] = {
-    MatchStatus::kMatched,           MatchStatus::kFirstScan,    MatchStatus::kDisabled,
-    MatchStatus::kTooFewPoints,      MatchStatus::kNotConverged, MatchStatus::kRejectedFitness,
-    MatchStatus::kRejectedCorrection};
-
 MatchStatus ParseMatchStatus(const std::string& name) {
-  for (const MatchStatus status : kMatchStatuses) {
-    if (name == ToString(status)) return status;
-  }
-  throw std::runtime_error("unknown match status '" + name + "'");
+  const std::optional<MatchStatus> status = MatchStatusFromString(name);
+  if (!status) throw std::runtime_error("unknown match status '" + name + "'");
+  return *status;
 }
 
 nlohmann::json SessionBody(const ExperimentSettings& settings, const std::string& name) {

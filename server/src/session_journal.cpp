@@ -40,15 +40,6 @@ constexpr const char* kInsertPose =
     "VALUES (?, ?, ?, ?, ?, ?, ?, ?)";
 constexpr const char* kPoseColumns = "seq, stamp, x, y, theta, match, revision";
 
-MatchStatus MatchStatusFromName(const std::string& name) {
-  for (MatchStatus status : {MatchStatus::kMatched, MatchStatus::kFirstScan, MatchStatus::kDisabled,
-                             MatchStatus::kTooFewPoints, MatchStatus::kNotConverged,
-                             MatchStatus::kRejectedFitness, MatchStatus::kRejectedCorrection}) {
-    if (name == ToString(status)) return status;
-  }
-  throw std::runtime_error("journal: unknown match status '" + name + "'");
-}
-
 void BindPose(SqliteStatement& insert, const std::string& session_id, const JournalPose& pose) {
   insert.Reset();
   insert.Bind(1, session_id)
@@ -68,7 +59,10 @@ JournalPose ReadPose(const SqliteStatement& row) {
   pose.seq = static_cast<std::uint64_t>(row.Integer(0));
   pose.pose.stamp_s = row.Real(1);
   pose.pose.pose = {row.Real(2), row.Real(3), row.Real(4)};
-  pose.pose.status = MatchStatusFromName(row.Text(5));
+  const std::string match = row.Text(5);
+  const std::optional<MatchStatus> status = MatchStatusFromString(match);
+  if (!status) throw std::runtime_error("journal: unknown match status '" + match + "'");
+  pose.pose.status = *status;
   pose.revision = static_cast<std::uint64_t>(row.Integer(6));
   return pose;
 }

@@ -12,6 +12,12 @@ const IssuedGoal* FindIssued(const std::vector<IssuedGoal>& issued, std::uint64_
   return it == issued.end() ? nullptr : &*it;
 }
 
+bool AnyWithin(const std::vector<Point2>& points, const Point2& point, double radius_m) {
+  return std::any_of(points.begin(), points.end(), [&](const Point2& other) {
+    return (other - point).squaredNorm() <= radius_m * radius_m;
+  });
+}
+
 }  // namespace
 
 bool StrategyState::ReportFailed(std::uint64_t id) {
@@ -38,15 +44,11 @@ bool StrategyState::ReportReached(std::uint64_t id) {
 }
 
 bool StrategyState::IsBlacklisted(const Point2& point, double radius_m) const {
-  return std::any_of(failed_goals.begin(), failed_goals.end(), [&](const Point2& failed) {
-    return (failed - point).squaredNorm() <= radius_m * radius_m;
-  });
+  return AnyWithin(failed_goals, point, radius_m);
 }
 
 bool StrategyState::WasReachedNear(const Point2& point, double radius_m) const {
-  return std::any_of(reached_goals.begin(), reached_goals.end(), [&](const Point2& reached) {
-    return (reached - point).squaredNorm() <= radius_m * radius_m;
-  });
+  return AnyWithin(reached_goals, point, radius_m);
 }
 
 void StrategyState::AssignIds(std::vector<PlannedGoal>& goals, double match_radius_m) {

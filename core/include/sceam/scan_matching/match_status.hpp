@@ -1,5 +1,8 @@
 #pragma once
 
+#include <optional>
+#include <string_view>
+
 namespace sceam {
 
 // What the scan matcher did with a scan. Every status but kMatched means the pose is the
@@ -32,6 +35,17 @@ inline const char* ToString(MatchStatus status) {
       return "rejected_correction";
   }
   return "unknown";
+}
+
+// The status ToString names; none for any other name.
+inline std::optional<MatchStatus> MatchStatusFromString(std::string_view name) {
+  for (const MatchStatus status :
+       {MatchStatus::kMatched, MatchStatus::kFirstScan, MatchStatus::kDisabled,
+        MatchStatus::kTooFewPoints, MatchStatus::kNotConverged, MatchStatus::kRejectedFitness,
+        MatchStatus::kRejectedCorrection}) {
+    if (name == ToString(status)) return status;
+  }
+  return std::nullopt;
 }
 
 // A match was attempted and refused (the benchmark's "rejected matches").
