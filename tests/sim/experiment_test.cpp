@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <limits>
+
 #include "bench_runner.hpp"
 #include "experiment_inputs.hpp"
 #include "metrics_json.hpp"
@@ -101,6 +104,58 @@ TEST(ExperimentFallbackTest, ARoomGlimpsedEdgeOnThroughItsDoorIsStillExplored) {
   EXPECT_EQ(result.record.stop, StopReason::kExplored);
   EXPECT_GT(result.metrics.area_explored, 0.98);
   EXPECT_EQ(result.metrics.rooms_visited, result.metrics.rooms);
+}
+
+// Generated house 8: SCEAM reached viewpoints of rooms half seen through their doors (up to
+// 3.4 m from the complete-map viewpoint) and the memory then forgot the rooms' better
+// viewpoints. Asked again on arrival, the robot drives on to them.
+TEST(ExperimentArrivalCheckTest, AViewpointThatMovedAsTheRobotArrivedIsDrivenOnTo) {
+  HouseOptions house;
+  house.rooms = 10;
+  house.seed = 8;
+  const ExperimentPlan plan = GeneratedExperimentPlan(house);
+  ExperimentSettings settings = Coarse(StrategyPreset::kSceam, 1);
+  settings.run.max_arrival_checks = 0;
+  const ExperimentResult unchecked = RunExperiment(plan, settings);
+  settings.run.max_arrival_checks = 3;
+  const ExperimentResult checked = RunExperiment(plan, settings);
+  ASSERT_TRUE(unchecked.metrics.viewpoint_goal_error_mean_m &&
+              checked.metrics.viewpoint_goal_error_mean_m);
+  std::printf("viewpoint goals %.2f m from the plan's unchecked, %.2f m checked on arrival\n",
+              *unchecked.metrics.viewpoint_goal_error_mean_m,
+              *checked.metrics.viewpoint_goal_error_mean_m);
+  EXPECT_LT(*checked.metrics.viewpoint_goal_error_mean_m,
+            *unchecked.metrics.viewpoint_goal_error_mean_m);
+  EXPECT_EQ(checked.record.stop, StopReason::kExplored);
+  EXPECT_GE(checked.metrics.rooms_visited, unchecked.metrics.rooms_visited);
+  // The goal on record is where the robot stood, not one it was sent on from.
+  for (const GoalRecord& goal : checked.record.goals) {
+    if (goal.kind != GoalKind::kViewpoint || goal.outcome != GoalOutcome::kReached) continue;
+    EXPECT_LE((goal.true_pose.Translation() - goal.position).norm(), 1.2);
+  }
+}
+
+TEST(ExperimentFrontierReleaseTest, AFrontierSeenFromAfarGivesWayToTheNextGoal) {
+  HouseOptions house;
+  house.rooms = 10;
+  house.seed = 4;
+  const ExperimentPlan plan = GeneratedExperimentPlan(house);
+  ExperimentSettings settings = Coarse(StrategyPreset::kNearestFrontier, 1);
+  const ExperimentResult released = RunExperiment(plan, settings);
+  int releases = 0;
+  for (const GoalRecord& goal : released.record.goals) {
+    if (goal.reason != "its frontier was seen on the way") continue;
+    ++releases;
+    EXPECT_EQ(goal.outcome, GoalOutcome::kSuperseded);
+    // Released only while still 1.5 m away (the estimate drives; the record is true).
+    EXPECT_GE((goal.true_pose.Translation() - goal.position).norm(), 1.4);
+  }
+  EXPECT_GT(releases, 0);
+  settings.run.seen_frontier_release_m = std::numeric_limits<double>::infinity();
+  const ExperimentResult kept = RunExperiment(plan, settings);
+  for (const GoalRecord& goal : kept.record.goals) {
+    EXPECT_NE(goal.reason, "its frontier was seen on the way");
+  }
 }
 
 TEST_F(ExperimentTest, BenchResultsDoNotDependOnTheNumberOfJobs) {

@@ -171,6 +171,7 @@ bool ExplorationRun::Backtrack() {
 void ExplorationRun::SetOut(Plan plan) {
   goal_ = plan.goals.front();
   goal_issued_s_ = now_s_;
+  arrival_checks_ = 0;
   navigator_.SetGoal(goal_->position, std::move(plan.path), estimate_.Translation(), now_s_,
                      goal_->arrival_radius_m);
 }
@@ -210,12 +211,42 @@ void ExplorationRun::Retarget() {
     return;
   }
   // A viewpoint the memory counts as visited once the robot is near is still driven to,
-  // so that the robot stands in its room; a frontier gives way to a room that came into
-  // view (its viewpoint), not to another frontier, so that the robot does not dither.
-  if (goal_->kind == GoalKind::kViewpoint || goals.front().kind != GoalKind::kViewpoint) return;
-  record_.goals.push_back(
-      CurrentGoalRecord(GoalOutcome::kSuperseded, "a room came into view on the way"));
+  // so that the robot stands in its room. A frontier gives way to a room that came into
+  // view (its viewpoint); to another frontier only once its own is gone, and not when
+  // the robot is nearly there.
+  if (goal_->kind == GoalKind::kViewpoint) return;
+  const bool room_came_into_view = goals.front().kind == GoalKind::kViewpoint;
+  if (!room_came_into_view &&
+      (goal_->position - estimate_.Translation()).norm() < options_.seen_frontier_release_m) {
+    return;
+  }
+  record_.goals.push_back(CurrentGoalRecord(
+      GoalOutcome::kSuperseded, room_came_into_view ? "a room came into view on the way"
+                                                    : "its frontier was seen on the way"));
   SetOut(std::move(*plan));
+}
+
+std::optional<Point2> ExplorationRun::ViewpointMovedOnArrival() {
+  if (goal_->kind != GoalKind::kViewpoint || arrival_checks_ >= options_.max_arrival_checks) {
+    return std::nullopt;
+  }
+  ++arrival_checks_;
+  const Result<Plan> plan = RequestPlan();
+  if (!plan) return std::nullopt;
+  std::optional<Point2> followed;
+  double nearest = options_.retarget_follow_radius_m;
+  for (const Point2& viewpoint : plan->candidates) {
+    const double distance = (viewpoint - goal_->position).norm();
+    if (distance <= nearest) {
+      nearest = distance;
+      followed = viewpoint;
+    }
+  }
+  if (!followed || nearest < options_.arrival_check_min_shift_m ||
+      (*followed - estimate_.Translation()).norm() <= goal_->arrival_radius_m) {
+    return std::nullopt;
+  }
+  return followed;
 }
 
 void ExplorationRun::Finish(GoalOutcome outcome, std::string reason) {
@@ -265,6 +296,12 @@ RunRecord ExplorationRun::Run() {
     }
     const NavigationStatus status = navigator_.Update(estimate_, now_s_);
     if (status.state == NavigationState::kReached) {
+      if (const std::optional<Point2> moved = ViewpointMovedOnArrival()) {
+        goal_->position = *moved;
+        navigator_.MoveGoal(*moved, {});
+        continue;
+      }
+      if (stopped_) break;
       Finish(GoalOutcome::kReached, {});
     } else if (status.state == NavigationState::kFailed) {
       Finish(GoalOutcome::kFailed, status.reason);

@@ -38,6 +38,7 @@ void Navigator::SetGoal(const Point2& goal, std::vector<Point2> path, const Poin
 }
 
 void Navigator::MoveGoal(const Point2& goal, std::vector<Point2> path) {
+  if (state_ == NavigationState::kReached) state_ = NavigationState::kActive;
   goal_ = goal;
   planned_on_map_ = !path.empty();
   follower_.SetPath(std::move(path));

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <functional>
 #include <optional>
 
 #include "sceam/exploration/strategy_factory.hpp"
@@ -29,11 +30,11 @@ struct RunResult {
 };
 
 RunResult Explore(const MultiPolygon& plan, StrategyPreset preset, std::uint64_t seed,
-                  std::optional<double> retarget_period_s = std::nullopt) {
+                  const std::function<void(ExplorationRunOptions&)>& configure = nullptr) {
   const World world(plan, RoomMap::FromBoxes(testing::TwoRoomBoxes()));
   InProcessExplorationService service(MapperOptions{}, preset, StrategyOptions{});
   ExplorationRunOptions options = FastOptions(seed);
-  if (retarget_period_s) options.retarget_period_s = *retarget_period_s;
+  if (configure) configure(options);
   ExplorationRun run(world, service, options);
   RunResult result;
   result.record = run.Run();
@@ -85,8 +86,16 @@ TEST(ExplorationRunSeedTest, GoalsFollowTheViewpointAsItsRoomComesIntoView) {
   // Room B's first viewpoint is that of the wedge seen through the door; planning while
   // driving moves the goal as the room opens up, so the robot stands nearer its middle.
   for (std::uint64_t seed : {1, 2, 3}) {
-    const RunResult once = Explore(testing::TwoRoomPlan(), StrategyPreset::kSceam, seed, 0.0);
-    const RunResult following = Explore(testing::TwoRoomPlan(), StrategyPreset::kSceam, seed, 1.0);
+    auto plan_every = [](double period_s) {
+      return [period_s](ExplorationRunOptions& options) {
+        options.retarget_period_s = period_s;
+        options.max_arrival_checks = 0;
+      };
+    };
+    const RunResult once =
+        Explore(testing::TwoRoomPlan(), StrategyPreset::kSceam, seed, plan_every(0.0));
+    const RunResult following =
+        Explore(testing::TwoRoomPlan(), StrategyPreset::kSceam, seed, plan_every(1.0));
     ASSERT_TRUE(once.metrics.viewpoint_error_mean_m && following.metrics.viewpoint_error_mean_m);
     std::printf("seed %d: viewpoint error %.2f m planning on arrival, %.2f m every second\n",
                 static_cast<int>(seed), *once.metrics.viewpoint_error_mean_m,

@@ -63,6 +63,32 @@ TEST(NavigatorTest, AViewpointIsReachedWithinThePlansArrivalRadius) {
   EXPECT_GT(left, 0.6);  // it stopped at the radius, not at the goal's 0.3 m default
 }
 
+TEST(NavigatorTest, AReachedGoalMovedFurtherOnIsSetOutForAgain) {
+  const World world(testing::TwoRoomPlan());
+  const PlanningGrid map = RasterizeFloorPlan(testing::TwoRoomPlan(), 0.05);
+  const DriveOptions drive_options;
+  DifferentialDrive drive(world, drive_options, {1.0, 1.0, 0.0});
+  Navigator navigator(NavigatorOptions{}, drive_options);
+  navigator.SetGoal({2.5, 1.0}, {}, {1.0, 1.0}, 0.0, 1.0);
+  auto drive_until_verdict = [&](double from_s) {
+    for (double t = from_s; t < from_s + 60.0; t += 0.1) {
+      if (navigator.WantsMap(t)) navigator.UpdateMap(map, drive.pose(), t);
+      const NavigationStatus status = navigator.Update(drive.pose(), t);
+      if (status.state != NavigationState::kActive) return status.state;
+      drive.Step(status.command, 0.1);
+    }
+    return NavigationState::kActive;
+  };
+  ASSERT_EQ(drive_until_verdict(0.0), NavigationState::kReached);
+  const Point2 first_stop = drive.pose().Translation();
+  // The viewpoint moved on: the robot drives again, to within the same 1 m of it.
+  navigator.MoveGoal({3.5, 2.5}, {});
+  EXPECT_EQ(navigator.state(), NavigationState::kActive);
+  ASSERT_EQ(drive_until_verdict(0.0), NavigationState::kReached);
+  EXPECT_LE((drive.pose().Translation() - Point2(3.5, 2.5)).norm(), 1.0);
+  EXPECT_GT((drive.pose().Translation() - first_stop).norm(), 0.5);
+}
+
 TEST(NavigatorTest, GivesUpAfterTheTimeout) {
   const World world(testing::TwoRoomPlan());
   const PlanningGrid map = RasterizeFloorPlan(testing::TwoRoomPlan(), 0.05);

@@ -47,6 +47,19 @@ struct ExplorationRunOptions {
   // A goal that moved farther than the plan's id match radius is followed to the nearest
   // goal of its kind within this distance of where it was.
   double retarget_follow_radius_m = 2.0;
+  // On arrival at a viewpoint goal the robot asks once more: the position it drove to came
+  // from a room partly seen, and the map's viewpoint it follows (the nearest within
+  // retarget_follow_radius_m, among all the map's viewpoints: the memory no longer keeps
+  // it) may have moved. When it moved at least arrival_check_min_shift_m and lies beyond
+  // the arrival radius, the robot drives on to it, at most max_arrival_checks times a goal
+  // (0: none). SCEAM over 27 plans x 3 seeds: viewpoint goals 0.47 -> 0.30 m from the
+  // complete-map viewpoints, path 68.6 -> 66.9 m.
+  int max_arrival_checks = 3;
+  double arrival_check_min_shift_m = 0.3;
+  // A frontier goal no plan has any more (its cells were seen on the way, or it became
+  // unreachable) gives way to the plan's first goal while the robot is at least this far
+  // from it; nearer, the robot goes on, so that it stands in the room it is entering.
+  double seen_frontier_release_m = 1.5;
   std::optional<Pose2> start;  // default: World::DefaultStart
 
   // Gives every stochastic component its own seed derived from one.
@@ -66,6 +79,9 @@ class ExplorationRun {
   bool Decide();
   Result<Plan> RequestPlan();
   void Retarget();
+  // On arrival at a viewpoint goal: where its viewpoint moved to, from a fresh plan, or none
+  // (not a viewpoint, checked often enough, moved too little, or within the arrival radius).
+  std::optional<Point2> ViewpointMovedOnArrival();
   // Sets out for the plan's first goal, along its path.
   void SetOut(Plan plan);
   GoalRecord CurrentGoalRecord(GoalOutcome outcome, std::string reason) const;
@@ -87,6 +103,7 @@ class ExplorationRun {
   Pose2 estimate_;
   std::optional<PlannedGoal> goal_;
   double goal_issued_s_ = 0.0;
+  int arrival_checks_ = 0;
   double last_plan_s_ = 0.0;
   int goal_decisions_ = 0;
   int blocked_decisions_ = 0;

@@ -54,7 +54,8 @@ class Navigator {
   void SetGoal(const Point2& goal, std::vector<Point2> path, const Point2& robot, double now_s,
                std::optional<double> arrival_radius_m = std::nullopt);
   // The same goal, moved (the strategy's better guess on a grown map): its give-up clock and
-  // arrival radius stay; an empty `path` is planned on the next map.
+  // arrival radius stay; an empty `path` is planned on the next map. A goal reached is
+  // set out for again.
   void MoveGoal(const Point2& goal, std::vector<Point2> path);
   void Cancel() { state_ = NavigationState::kIdle; }
 
