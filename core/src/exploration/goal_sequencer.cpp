@@ -46,8 +46,12 @@ std::vector<Resolved> Resolve(std::span<const GoalCandidate> candidates,
       continue;
     }
     const double snap_m = options.paths.goal_snap_radius_m;
+    // A fallback the robot failed to reach is no way out either: its goal would be
+    // proposed, failed and proposed again without end.
+    const bool fallback_usable =
+        candidate.fallback && !state.IsBlacklisted(*candidate.fallback, options.blacklist_radius_m);
     const std::optional<int> fallback_cell =
-        candidate.fallback ? grid.NearestTraversable(*candidate.fallback, snap_m) : std::nullopt;
+        fallback_usable ? grid.NearestTraversable(*candidate.fallback, snap_m) : std::nullopt;
     std::optional<int> cell = grid.NearestTraversable(candidate.position, snap_m);
     if (!cell && fallback_cell) cell = fallback_cell;
     if (!cell) {

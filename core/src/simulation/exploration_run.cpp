@@ -104,7 +104,7 @@ bool ExplorationRun::Decide() {
   blocked_decisions_ = 0;
   if (plan->done || plan->goals.empty()) {
     if (plan->status == PlanStatus::kNoReachableGoal && backtracks_ < options_.max_backtracks &&
-        InPocket() && Backtrack()) {
+        InPocket() && Backtrack(options_.backtrack_m)) {
       return false;
     }
     for (const DroppedGoal& dropped : plan->dropped) {
@@ -138,11 +138,11 @@ bool ExplorationRun::InPocket() {
   return static_cast<double>(search.settled_count()) * cell_m2 < options_.pocket_area_m2;
 }
 
-bool ExplorationRun::Backtrack() {
+bool ExplorationRun::Backtrack(double way_m) {
   if (backtracks_ == 0) way_back_sample_ = record_.samples.size();
   std::vector<Point2> way_back{estimate_.Translation()};
   double length_m = 0.0;
-  while (way_back_sample_ > 0 && length_m < options_.backtrack_m) {
+  while (way_back_sample_ > 0 && length_m < way_m) {
     const Point2 point = record_.samples[--way_back_sample_].estimate.Translation();
     const double step_m = (point - way_back.back()).norm();
     if (step_m < 0.05) continue;
@@ -305,6 +305,11 @@ RunRecord ExplorationRun::Run() {
       Finish(GoalOutcome::kReached, {});
     } else if (status.state == NavigationState::kFailed) {
       Finish(GoalOutcome::kFailed, status.reason);
+      // move_base's recovery: a robot that stopped moving (its body against clutter its
+      // map lets the path through) backs out the way it came before it plans again.
+      if (status.stuck && !stopped_ && backtracks_ < options_.max_backtracks) {
+        Backtrack(options_.stuck_backout_m);
+      }
     } else {
       Advance(status.command);
     }

@@ -126,7 +126,7 @@ NavigationStatus Navigator::Update(const Pose2& pose, double now_s) {
   } else if (now_s - stuck_anchor_s_ >= options_.stuck_timeout_s) {
     Fail("stuck: moved less than " + Metres(options_.stuck_distance_m) + " m in " +
          Metres(options_.stuck_timeout_s) + " s");
-    return {state_, {}, reason_};
+    return {state_, {}, reason_, true};
   }
   return {state_, follower_.Command(pose), {}};
 }

@@ -94,6 +94,18 @@ TEST_F(GoalSequencerTest, AGoalThatCannotBeReachedGoesToItsFallback) {
   EXPECT_TRUE(Sequence({in_store_room, in_the_wall}).goals.empty());
 }
 
+TEST_F(GoalSequencerTest, AFallbackTheRobotFailedToReachIsNotUsedAgain) {
+  GoalCandidate in_store_room{{9.0, 5.0}, 1.0, 0.0};
+  in_store_room.fallback = Point2(7.0, 5.0);
+  options_.paths.goal_snap_radius_m = 0.3;
+  ASSERT_EQ(Sequence({in_store_room}).goals.size(), 1u);
+  state_.ReportFailed(Point2(7.05, 5.0));  // the fallback's cell centre, as planned
+  const Plan plan = Sequence({in_store_room});
+  EXPECT_TRUE(plan.goals.empty());
+  ASSERT_EQ(plan.dropped.size(), 1u);
+  EXPECT_EQ(plan.dropped[0].reason, GoalDropReason::kUnreachable);
+}
+
 TEST_F(GoalSequencerTest, RobotOffTheFreeSpaceIsReportedNotDone) {
   const Plan plan = Sequence({{{5, 3}, 1.0, 0.0}}, Pose2{-5, -5, 0});
   EXPECT_EQ(plan.status, PlanStatus::kRobotBlocked);

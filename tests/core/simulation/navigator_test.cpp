@@ -105,6 +105,24 @@ TEST(NavigatorTest, GivesUpAfterTheTimeout) {
   }
   ASSERT_EQ(status.state, NavigationState::kFailed);
   EXPECT_NE(status.reason.find("not reached within 5 s"), std::string::npos) << status.reason;
+  EXPECT_FALSE(status.stuck);
+}
+
+TEST(NavigatorTest, ARobotThatStopsMovingFailsAsStuck) {
+  const PlanningGrid map = RasterizeFloorPlan(testing::TwoRoomPlan(), 0.05);
+  Navigator navigator(NavigatorOptions{}, DriveOptions{});
+  navigator.SetGoal({7.0, 3.0}, {}, {1.0, 1.0}, 0.0);
+  navigator.UpdateMap(map, {1.0, 1.0, 0.0}, 0.0);
+  // Commanded on, the body does not move (against clutter the map does not show).
+  NavigationStatus status;
+  double t = 0.0;
+  for (; t < 30.0 && status.state != NavigationState::kFailed; t += 0.1) {
+    status = navigator.Update({1.0, 1.0, 0.0}, t);
+  }
+  ASSERT_EQ(status.state, NavigationState::kFailed);
+  EXPECT_TRUE(status.stuck) << status.reason;
+  EXPECT_NE(status.reason.find("stuck"), std::string::npos) << status.reason;
+  EXPECT_LT(t, 11.0);
 }
 
 }  // namespace

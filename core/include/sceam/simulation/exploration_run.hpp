@@ -38,6 +38,9 @@ struct ExplorationRunOptions {
   int max_backtracks = 3;
   double backtrack_m = 2.0;
   double pocket_area_m2 = 4.0;
+  // A goal failed because the robot stopped moving (its body against clutter its map lets
+  // the path through): it backs out this far the way it came before it plans again.
+  double stuck_backout_m = 1.0;
   // While driving, ask for a plan this often (0: only when a goal is reached or failed):
   // a viewpoint of a room seen through its door moves as the room comes into view, and
   // the robot follows it; a frontier gives way to a room that came into view. SCEAM's
@@ -89,8 +92,8 @@ class ExplorationRun {
   bool Advance(const DriveCommand& command);
   // Whether the robot can reach less than pocket_area_m2 of its own map.
   bool InPocket();
-  // Drives back along the estimated trajectory; false when there is no way back left.
-  bool Backtrack();
+  // Drives back way_m along the estimated trajectory; false when there is no way back left.
+  bool Backtrack(double way_m);
 
   ExplorationService& service_;
   ExplorationRunOptions options_;

@@ -42,6 +42,7 @@ struct NavigationStatus {
   NavigationState state = NavigationState::kIdle;
   DriveCommand command;
   std::string reason;  // why it failed; empty otherwise
+  bool stuck = false;  // failed because the robot stopped moving
 };
 
 class Navigator {
