@@ -52,6 +52,10 @@ Result<FloorPlan> LoadFloorPlan(const std::string& path, std::optional<double> r
     if (!resolution_m) return InputError{"--resolution", "a bare image needs its metres per pixel"};
     MapMetadata metadata;
     metadata.resolution_m = *resolution_m;
+    // Only near-white is free (grey >= 250, ipa_room_segmentation's own rule): drawn plans
+    // paint their outside light grey (230 in lab_b, 220 in the RRCE homes), which
+    // map_server's 0.196 would call free.
+    metadata.free_thresh = kBareImageFreeThresh;
     return LoadRaster(path, metadata);
   }
   Result<std::string> text = ReadFile(path);

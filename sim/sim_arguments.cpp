@@ -13,7 +13,9 @@ void AddSimArguments(CLI::App& command, SimArguments& arguments) {
       .add_option("--start", arguments.start, "Start pose x,y[,theta] (default: most open spot)")
       ->delimiter(',')
       ->expected(2, 3);
-  command.add_option("--resolution", arguments.resolution, "Metres per pixel of a bare image")
+  command
+      .add_option("--resolution", arguments.resolution,
+                  "Metres per pixel of a bare image (PNG/PGM without YAML; grey >= 250 is free)")
       ->check(CLI::PositiveNumber);
   command
       .add_option("--retarget", arguments.retarget_period_s,
