@@ -32,6 +32,13 @@ ExperimentPlan TwoRooms() {
                                "test");
 }
 
+ExperimentPlan TenRoomHouse(std::uint64_t seed) {
+  HouseOptions house;
+  house.rooms = 10;
+  house.seed = seed;
+  return GeneratedExperimentPlan(house);
+}
+
 ExperimentSettings Coarse(StrategyPreset strategy, std::uint64_t seed) {
   ExperimentSettings settings;
   settings.strategy = strategy;
@@ -94,10 +101,7 @@ TEST(ExperimentBacktrackTest, ARobotCorneredOnItsOwnMapBacksOutTheWayItCame) {
 // robot. SCEAM's completion goes to the frontier's reachable end instead (it stopped at
 // 87.7 % of the area without that fallback).
 TEST(ExperimentFallbackTest, ARoomGlimpsedEdgeOnThroughItsDoorIsStillExplored) {
-  HouseOptions house;
-  house.rooms = 10;
-  house.seed = 13;
-  const ExperimentPlan plan = GeneratedExperimentPlan(house);
+  const ExperimentPlan plan = TenRoomHouse(13);
   ExperimentSettings settings;
   settings.strategy = StrategyPreset::kSceam;
   const ExperimentResult result = RunExperiment(plan, settings);
@@ -113,10 +117,7 @@ TEST(ExperimentFallbackTest, ARoomGlimpsedEdgeOnThroughItsDoorIsStillExplored) {
 // 3.4 m from the complete-map viewpoint) and the memory then forgot the rooms' better
 // viewpoints. Asked again on arrival, the robot drives on to them.
 TEST(ExperimentArrivalCheckTest, AViewpointThatMovedAsTheRobotArrivedIsDrivenOnTo) {
-  HouseOptions house;
-  house.rooms = 10;
-  house.seed = 8;
-  const ExperimentPlan plan = GeneratedExperimentPlan(house);
+  const ExperimentPlan plan = TenRoomHouse(8);
   ExperimentSettings settings = Coarse(StrategyPreset::kSceam, 1);
   settings.run.max_arrival_checks = 0;
   const ExperimentResult unchecked = RunExperiment(plan, settings);
@@ -139,10 +140,7 @@ TEST(ExperimentArrivalCheckTest, AViewpointThatMovedAsTheRobotArrivedIsDrivenOnT
 }
 
 TEST(ExperimentFrontierReleaseTest, AFrontierSeenFromAfarGivesWayToTheNextGoal) {
-  HouseOptions house;
-  house.rooms = 10;
-  house.seed = 4;
-  const ExperimentPlan plan = GeneratedExperimentPlan(house);
+  const ExperimentPlan plan = TenRoomHouse(4);
   ExperimentSettings settings = Coarse(StrategyPreset::kNearestFrontier, 1);
   const ExperimentResult released = RunExperiment(plan, settings);
   int releases = 0;
