@@ -78,6 +78,34 @@ TEST_P(GaussianProcessTest, MeshMatchesDirectSolve) {
   }
 }
 
+// An office floor is many kernel lengths across, so the mesh sums only the training points
+// near each tile; what it leaves out must not show.
+TEST_P(GaussianProcessTest, AMeshFarWiderThanTheKernelMatchesTheFullSum) {
+  std::mt19937_64 generator(11);
+  std::uniform_real_distribution<double> along(0.0, 120.0), across(0.0, 20.0);
+  std::vector<Point2> points;
+  Eigen::VectorXd targets(1500);
+  for (int i = 0; i < 1500; ++i) {
+    points.emplace_back(along(generator), across(generator));
+    targets[i] = std::sin(points[i].x()) + std::cos(0.7 * points[i].y());
+  }
+  GpOptions options = options_;
+  options.length_scale_m = 1.0;
+  GaussianProcess process(options);
+  ASSERT_TRUE(process.Fit(points, targets));
+  const MeshGrid grid{BoundingBox{{-2, -2}, {122, 22}}, 249, 49};
+  MeshValues mean;
+  process.PredictOnGrid(grid, mean, nullptr);
+  double worst = 0.0;
+  for (int row = 0; row < grid.height; ++row) {
+    for (int col = 0; col < grid.width; ++col) {
+      worst = std::max(worst,
+                       std::abs(mean(row, col) - process.PredictMean(grid.CellCenter(col, row))));
+    }
+  }
+  EXPECT_LT(worst, 1e-4);
+}
+
 TEST_P(GaussianProcessTest, NearlyInterpolatesTrainingTargets) {
   GaussianProcess process(options_);
   ASSERT_TRUE(process.Fit(points_, targets_));
