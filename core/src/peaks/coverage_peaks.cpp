@@ -7,27 +7,40 @@
 namespace sceam {
 namespace {
 
-// Marks the interior cells on straight lines from `origin` up to radius_m, stepping half
-// a cell along rays spaced so that neighbouring rays are at most half a cell apart at
-// the far end.
-void MarkSeen(const MeshMask& inside, const MeshGrid& grid, const MeshCell& origin, double radius_m,
-              MeshMask& seen) {
+// The cells on straight lines from a cell's centre up to radius_m, as offsets in cells,
+// ray by ray: steps of half a cell along rays spaced so that neighbouring rays are at
+// most half a cell apart at the far end. The same for every cell of a grid, so computed
+// once for all the peaks.
+std::vector<std::vector<MeshCell>> RayFan(const MeshGrid& grid, double radius_m) {
   const double cell_width = grid.CellWidth();
   const double cell_height = grid.CellHeight();
   const double step = 0.5 * std::min(cell_width, cell_height);
   const int rays =
       std::max(8, static_cast<int>(std::ceil(2.0 * std::numbers::pi * radius_m / step)));
   const int steps = static_cast<int>(std::ceil(radius_m / step));
-  const Point2 start = grid.CellCenter(origin.col, origin.row);
-  seen(origin.row, origin.col) = true;
+  std::vector<std::vector<MeshCell>> fan(rays);
   for (int ray = 0; ray < rays; ++ray) {
     const double angle = 2.0 * std::numbers::pi * ray / rays;
-    const Point2 direction(std::cos(angle), std::sin(angle));
     for (int k = 1; k <= steps; ++k) {
-      const Point2 p = start + direction * (k * step);
-      const int col = static_cast<int>(std::lround((p.x() - grid.box.min.x()) / cell_width));
-      const int row = static_cast<int>(std::lround((p.y() - grid.box.min.y()) / cell_height));
-      if (col < 0 || row < 0 || col >= grid.width || row >= grid.height || !inside(row, col)) break;
+      const MeshCell offset{static_cast<int>(std::lround(k * step * std::sin(angle) / cell_height)),
+                            static_cast<int>(std::lround(k * step * std::cos(angle) / cell_width))};
+      if (fan[ray].empty() || fan[ray].back() != offset) fan[ray].push_back(offset);
+    }
+  }
+  return fan;
+}
+
+// Marks the interior cells the fan reaches from `origin`, each ray up to the first cell
+// outside.
+void MarkSeen(const MeshMask& inside, const std::vector<std::vector<MeshCell>>& fan,
+              const MeshCell& origin, MeshMask& seen) {
+  seen(origin.row, origin.col) = true;
+  for (const std::vector<MeshCell>& ray : fan) {
+    for (const MeshCell& offset : ray) {
+      const int row = origin.row + offset.row;
+      const int col = origin.col + offset.col;
+      if (col < 0 || row < 0 || col >= inside.cols() || row >= inside.rows() || !inside(row, col))
+        break;
       seen(row, col) = true;
     }
   }
@@ -70,30 +83,32 @@ std::vector<MeshCell> AddCoveragePeaks(const MeshValues& depth, const MeshMask& 
                                        double radius_m, double min_depth_m) {
   if (radius_m <= 0.0 || grid.width < 2 || grid.height < 2) return peaks;
   MeshMask seen = MeshMask::Constant(grid.height, grid.width, false);
-  for (const MeshCell& peak : peaks) MarkSeen(inside, grid, peak, radius_m, seen);
-  for (;;) {
-    // The deepest unseen cell (row-major first among equals).
-    MeshCell deepest{-1, -1};
-    float deepest_value = static_cast<float>(min_depth_m);
-    for (int r = 0; r < grid.height; ++r) {
-      for (int c = 0; c < grid.width; ++c) {
-        if (inside(r, c) && !seen(r, c) && depth(r, c) >= deepest_value &&
-            (deepest.row < 0 || depth(r, c) > deepest_value)) {
-          deepest = {r, c};
-          deepest_value = depth(r, c);
-        }
-      }
+  const std::vector<std::vector<MeshCell>> fan = RayFan(grid, radius_m);
+  for (const MeshCell& peak : peaks) MarkSeen(inside, fan, peak, seen);
+  // Cells only ever become seen, so the deepest unseen cell is the next unseen one in
+  // order of depth (row-major first among equals: the sort is stable).
+  std::vector<MeshCell> candidates;
+  for (int r = 0; r < grid.height; ++r) {
+    for (int c = 0; c < grid.width; ++c) {
+      if (inside(r, c) && depth(r, c) >= static_cast<float>(min_depth_m))
+        candidates.push_back({r, c});
     }
-    if (deepest.row < 0) return peaks;
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [&](const MeshCell& a, const MeshCell& b) {
+    return depth(a.row, a.col) > depth(b.row, b.col);
+  });
+  for (const MeshCell& deepest : candidates) {
+    if (seen(deepest.row, deepest.col)) continue;
     // The climb may end on a seen ridge (an L-shape's arm rises into the big room only
     // after a level stretch); that is where the arm's viewpoint belongs.
     const MeshCell peak = ClimbToRidge(depth, inside, grid, deepest);
     if (std::find(peaks.begin(), peaks.end(), peak) == peaks.end()) {
       peaks.push_back(peak);
-      MarkSeen(inside, grid, peak, radius_m, seen);
+      MarkSeen(inside, fan, peak, seen);
     }
-    seen(deepest.row, deepest.col) = true;  // progress even when nothing new was added
+    seen(deepest.row, deepest.col) = true;
   }
+  return peaks;
 }
 
 }  // namespace sceam
