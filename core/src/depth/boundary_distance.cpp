@@ -23,6 +23,13 @@ struct PointCloud {
 using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointCloud>,
                                                    PointCloud, 2>;
 
+// The edges are cut into pieces no longer than this for the midpoint index. Exact's
+// candidates are the pieces whose midpoint lies within the nearest piece's distance plus
+// half a piece: pieces of the sample spacing (5 cm) made a cell 2 m from the walls test
+// a hundred of them; 1 m pieces test a few, which halves the mesh's depth prior on an
+// office floor (viewpoint_benchmark BM_DefaultsOfficeFloor).
+constexpr double kPieceM = 1.0;
+
 double SegmentDistance(const Point2& p, const Point2& a, const Point2& b) {
   const Point2 ab = b - a;
   const double length_squared = ab.squaredNorm();
@@ -36,7 +43,7 @@ double SegmentDistance(const Point2& p, const Point2& a, const Point2& b) {
 struct BoundaryDistance::Index {
   PointCloud samples;
   KdTree sample_tree{2, samples, nanoflann::KDTreeSingleIndexAdaptorParams(16)};
-  // Short pieces between consecutive samples, indexed by their midpoints: a piece within
+  // The edges in pieces of at most kPieceM, indexed by their midpoints: a piece within
   // distance d of a point has its midpoint within d + max_half_length.
   std::vector<std::pair<Point2, Point2>> pieces;
   PointCloud midpoints;
@@ -58,7 +65,7 @@ BoundaryDistance::BoundaryDistance(const MultiPolygon& polygons, double spacing_
     : index_(std::make_unique<Index>()) {
   index_->samples.points = DensifyBoundary(polygons, spacing_m);
   ForEachEdge(polygons, [&](const Point2& a, const Point2& b) {
-    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing_m)));
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / kPieceM)));
     for (int i = 0; i < steps; ++i) {
       const Point2 start = a + (b - a) * (static_cast<double>(i) / steps);
       const Point2 end = a + (b - a) * (static_cast<double>(i + 1) / steps);
