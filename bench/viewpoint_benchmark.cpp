@@ -13,6 +13,7 @@
 #include "sceam/exploration/viewpoint_detector.hpp"
 #include "sceam/gp/gaussian_process.hpp"
 #include "sceam/io/floor_plan_json.hpp"
+#include "sceam/io/raster_floor_plan.hpp"
 
 namespace sceam {
 namespace {
@@ -29,6 +30,25 @@ const MultiPolygon& HousePlan() {
   return plan;
 }
 
+// ipa_room_segmentation's office_g at 5 cm per pixel: 2 500 m², 36 rooms, 120 m across.
+const MultiPolygon& OfficePlan() {
+  static const MultiPolygon plan = [] {
+    std::ifstream file(std::string(SCEAM_SHARED_DIR) +
+                           "/data/room_segmentation/ipa_room_segmentation/office_g/office_g.png",
+                       std::ios::binary);
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)),
+                                          std::istreambuf_iterator<char>());
+    // A bare image: free is white (grey >= 250), as the simulator reads it.
+    MapMetadata map;
+    map.resolution_m = 0.05;
+    map.free_thresh = 5.5 / 255.0;
+    Result<MultiPolygon> parsed = ParseRasterFloorPlan(bytes, map);
+    if (!parsed) std::abort();
+    return *parsed;
+  }();
+  return plan;
+}
+
 ViewpointOptions MethodAt(int samples, int mesh, bool variance) {
   ViewpointOptions options = ViewpointOptions::Method();
   options.sampling.samples = samples;
@@ -38,7 +58,8 @@ ViewpointOptions MethodAt(int samples, int mesh, bool variance) {
 }
 
 // Reports each stage's mean time in ms as a counter beside the whole pipeline's.
-void Pipeline(benchmark::State& state, const ViewpointOptions& options) {
+void Pipeline(benchmark::State& state, const ViewpointOptions& options,
+              const MultiPolygon& plan = HousePlan()) {
   using Clock = std::chrono::steady_clock;
   std::map<std::string, double> stage_ms;
   Clock::time_point stage_start;
@@ -51,7 +72,7 @@ void Pipeline(benchmark::State& state, const ViewpointOptions& options) {
   std::size_t viewpoints = 0;
   for (auto _ : state) {
     stage_start = Clock::now();
-    ViewpointResult result = DetectViewpoints(HousePlan(), options, std::nullopt, on_stage_done);
+    ViewpointResult result = DetectViewpoints(plan, options, std::nullopt, on_stage_done);
     viewpoints = result.viewpoints.size();
     benchmark::DoNotOptimize(result);
   }
@@ -70,6 +91,9 @@ void BM_Method1000x500WithVariance(benchmark::State& state) {
   Pipeline(state, MethodAt(1000, 500, true));
 }
 void BM_Defaults(benchmark::State& state) { Pipeline(state, ViewpointOptions::Defaults()); }
+void BM_DefaultsOfficeFloor(benchmark::State& state) {
+  Pipeline(state, ViewpointOptions::Defaults(), OfficePlan());
+}
 
 // The mean prediction alone, the stage that dominates.
 void BM_PredictMean(benchmark::State& state) {
@@ -96,6 +120,7 @@ BENCHMARK(BM_MethodPresetWithVariance)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Method1000x500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Method1000x500WithVariance)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Defaults)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DefaultsOfficeFloor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PredictMean)->Args({300, 100})->Args({1000, 500})->Unit(benchmark::kMillisecond);
 
 }  // namespace
