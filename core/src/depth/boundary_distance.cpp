@@ -26,8 +26,8 @@ using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<
 // The edges are cut into pieces no longer than this for the midpoint index. Exact's
 // candidates are the pieces whose midpoint lies within the nearest piece's distance plus
 // half a piece: pieces of the sample spacing (5 cm) made a cell 2 m from the walls test
-// a hundred of them; 1 m pieces test a few, which halves the mesh's depth prior on an
-// office floor (viewpoint_benchmark BM_DefaultsOfficeFloor).
+// a hundred of them; 1 m pieces test a few (viewpoint_benchmark BM_DefaultsOfficeFloor:
+// its gp_predict stage, mostly this prior, 243 -> 164 ms).
 constexpr double kPieceM = 1.0;
 
 double SegmentDistance(const Point2& p, const Point2& a, const Point2& b) {
