@@ -145,7 +145,7 @@ TEST(ExperimentFrontierReleaseTest, AFrontierSeenFromAfarGivesWayToTheNextGoal) 
   const ExperimentResult released = RunExperiment(plan, settings);
   int releases = 0;
   for (const GoalRecord& goal : released.record.goals) {
-    if (goal.reason != "its frontier was seen on the way") continue;
+    if (goal.reason != kFrontierSeenOnTheWay) continue;
     ++releases;
     EXPECT_EQ(goal.outcome, GoalOutcome::kSuperseded);
     // Released only while still 1.5 m away (the estimate drives; the record is true).
@@ -155,7 +155,7 @@ TEST(ExperimentFrontierReleaseTest, AFrontierSeenFromAfarGivesWayToTheNextGoal) 
   settings.run.seen_frontier_release_m = std::numeric_limits<double>::infinity();
   const ExperimentResult kept = RunExperiment(plan, settings);
   for (const GoalRecord& goal : kept.record.goals) {
-    EXPECT_NE(goal.reason, "its frontier was seen on the way");
+    EXPECT_NE(goal.reason, kFrontierSeenOnTheWay);
   }
 }
 

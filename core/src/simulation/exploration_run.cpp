@@ -221,8 +221,8 @@ void ExplorationRun::Retarget() {
     return;
   }
   record_.goals.push_back(CurrentGoalRecord(
-      GoalOutcome::kSuperseded, room_came_into_view ? "a room came into view on the way"
-                                                    : "its frontier was seen on the way"));
+      GoalOutcome::kSuperseded,
+      std::string(room_came_into_view ? kRoomCameIntoView : kFrontierSeenOnTheWay)));
   SetOut(std::move(*plan));
 }
 

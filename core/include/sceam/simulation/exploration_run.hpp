@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string_view>
 
 #include "sceam/simulation/differential_drive.hpp"
 #include "sceam/simulation/exploration_service.hpp"
@@ -18,6 +19,10 @@
 #include "sceam/simulation/world.hpp"
 
 namespace sceam {
+
+// Reasons a goal is superseded on the way (GoalRecord::reason), for whoever reads a run.
+inline constexpr std::string_view kRoomCameIntoView = "a room came into view on the way";
+inline constexpr std::string_view kFrontierSeenOnTheWay = "its frontier was seen on the way";
 
 struct ExplorationRunOptions {
   LidarOptions lidar;
