@@ -1,6 +1,7 @@
 #include "sceam/simulation/navigator.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <utility>
@@ -10,7 +11,7 @@
 namespace sceam {
 namespace {
 
-std::string Metres(double value) {
+std::string ShortNumber(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%g", value);
   return text;
@@ -19,7 +20,15 @@ std::string Metres(double value) {
 }  // namespace
 
 Navigator::Navigator(const NavigatorOptions& options, const DriveOptions& limits)
-    : options_(options), follower_(options.follower, limits) {}
+    : options_(options),
+      follower_(options.follower, limits),
+      max_speed_mps_(limits.max_speed_mps) {}
+
+void Navigator::AllowFor(const std::vector<Point2>& path) {
+  double length_m = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length_m += (path[i] - path[i - 1]).norm();
+  if (max_speed_mps_ > 0.0) travel_s_ = std::max(travel_s_, length_m / max_speed_mps_);
+}
 
 void Navigator::SetGoal(const Point2& goal, std::vector<Point2> path, const Point2& robot,
                         double now_s, std::optional<double> arrival_radius_m) {
@@ -31,6 +40,8 @@ void Navigator::SetGoal(const Point2& goal, std::vector<Point2> path, const Poin
                      ? std::min(tolerance, options_.near_goal_tolerance_m)
                      : tolerance;
   goal_start_s_ = now_s;
+  travel_s_ = 0.0;
+  AllowFor(path);
   planned_on_map_ = false;
   follower_.SetPath(std::move(path));
   stuck_anchor_s_ = now_s;
@@ -41,6 +52,7 @@ void Navigator::MoveGoal(const Point2& goal, std::vector<Point2> path) {
   if (state_ == NavigationState::kReached) state_ = NavigationState::kActive;
   goal_ = goal;
   planned_on_map_ = !path.empty();
+  AllowFor(path);
   follower_.SetPath(std::move(path));
 }
 
@@ -85,23 +97,24 @@ void Navigator::Replan(const Pose2& pose) {
   const std::optional<int> start = grid_->NearestTraversable(pose.Translation(), snap);
   if (!start) {
     Fail("the robot stands in an obstacle's inflation on its own map (no free cell within " +
-         Metres(snap) + " m)");
+         ShortNumber(snap) + " m)");
     return;
   }
   const std::optional<int> goal = grid_->NearestTraversable(goal_, snap);
   if (!goal) {
     Fail("the goal lies in an obstacle, its inflation or unknown space on the robot's map (no " +
-         std::string("free cell within ") + Metres(snap) + " m)");
+         std::string("free cell within ") + ShortNumber(snap) + " m)");
     return;
   }
   const std::optional<GridPath> path = search_->AStar(*start, *goal);
   if (!path) {
     Fail("no path to the goal on the robot's map inflated by " +
-         Metres(options_.planning.robot_radius_m) + " m (a passage narrower than the robot?)");
+         ShortNumber(options_.planning.robot_radius_m) + " m (a passage narrower than the robot?)");
     return;
   }
   std::vector<Point2> polyline = PathPolyline(*grid_, *path);
   polyline.front() = pose.Translation();  // start where the robot is, not at its cell centre
+  AllowFor(polyline);
   follower_.SetPath(std::move(polyline));
   planned_on_map_ = true;
 }
@@ -116,16 +129,18 @@ NavigationStatus Navigator::Update(const Pose2& pose, double now_s) {
     state_ = NavigationState::kReached;
     return {state_, {}, {}};
   }
-  if (now_s - goal_start_s_ >= options_.timeout_s) {
-    Fail("not reached within " + Metres(options_.timeout_s) + " s of simulated time");
+  if (now_s - goal_start_s_ >= options_.timeout_s + travel_s_) {
+    Fail("not reached within " + ShortNumber(std::round(options_.timeout_s + travel_s_)) +
+         " s of simulated time (" + ShortNumber(options_.timeout_s) +
+         " s more than its path takes at full speed)");
     return {state_, {}, reason_};
   }
   if (!((position - stuck_anchor_).norm() <= options_.stuck_distance_m)) {
     stuck_anchor_ = position;
     stuck_anchor_s_ = now_s;
   } else if (now_s - stuck_anchor_s_ >= options_.stuck_timeout_s) {
-    Fail("stuck: moved less than " + Metres(options_.stuck_distance_m) + " m in " +
-         Metres(options_.stuck_timeout_s) + " s");
+    Fail("stuck: moved less than " + ShortNumber(options_.stuck_distance_m) + " m in " +
+         ShortNumber(options_.stuck_timeout_s) + " s");
     return {state_, {}, reason_, true};
   }
   return {state_, follower_.Command(pose), {}};

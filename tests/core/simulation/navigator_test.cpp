@@ -89,23 +89,27 @@ TEST(NavigatorTest, AReachedGoalMovedFurtherOnIsSetOutForAgain) {
   EXPECT_GT((drive.pose().Translation() - first_stop).norm(), 0.5);
 }
 
-TEST(NavigatorTest, GivesUpAfterTheTimeout) {
+TEST(NavigatorTest, GivesUpOnceThePathShouldHaveBeenDrivenAndTheTimeoutMore) {
   const World world(testing::TwoRoomPlan());
   const PlanningGrid map = RasterizeFloorPlan(testing::TwoRoomPlan(), 0.05);
   NavigatorOptions options;
   options.timeout_s = 5.0;
+  options.stuck_timeout_s = 1000.0;  // the wheels are stuck; only the give-up time may fire
   Navigator navigator(options, DriveOptions{});
   navigator.SetGoal({7.0, 3.0}, {}, {1.0, 1.0}, 0.0);
   navigator.UpdateMap(map, {1.0, 1.0, 0.0}, 0.0);
-  // The robot never moves (its wheels are stuck): the stuck check fires after 10 s, the
-  // timeout first.
   NavigationStatus status;
-  for (double t = 0.0; t < 20.0 && status.state != NavigationState::kFailed; t += 0.1) {
+  double t = 0.0;
+  for (; t < 100.0 && status.state != NavigationState::kFailed; t += 0.1) {
     status = navigator.Update({1.0, 1.0, 0.0}, t);
   }
   ASSERT_EQ(status.state, NavigationState::kFailed);
-  EXPECT_NE(status.reason.find("not reached within 5 s"), std::string::npos) << status.reason;
+  EXPECT_NE(status.reason.find("5 s more than its path takes"), std::string::npos) << status.reason;
   EXPECT_FALSE(status.stuck);
+  // The goal is 6.3 m away as the crow flies, 12.6 s at 0.5 m/s; the path through the door
+  // is longer, but not twice as long.
+  EXPECT_GT(t, 5.0 + 12.6);
+  EXPECT_LT(t, 5.0 + 2.0 * 12.6);
 }
 
 TEST(NavigatorTest, ARobotThatStopsMovingFailsAsStuck) {

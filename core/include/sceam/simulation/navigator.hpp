@@ -4,7 +4,7 @@
 // inflated by the robot's radius, never the ground truth), a path follower, a replan
 // whenever a fresh map blocks the path and at a fixed period as the map grows, and a
 // verdict: reached, or failed with a reason a person can act on (no path, goal blocked,
-// stuck, timed out after timeout_s of simulated time).
+// stuck, or not reached timeout_s after its path should have brought it there).
 
 #include <memory>
 #include <optional>
@@ -27,7 +27,10 @@ struct NavigatorOptions {
   // the strategy chose it knowing where the robot stood (a frontier beside a door jamb
   // clears only from the frontier itself).
   double near_goal_tolerance_m = 0.1;
-  double timeout_s = 60.0;  // move_base's give-up time for one goal
+  // Give-up time for one goal, counted beyond the time the longest path planned to it
+  // takes at full speed: a flat 60 s failed every goal farther than ~25 m, which left the
+  // far wing of an office floor unexplored (ipa office_g: 80.8 % of its area).
+  double timeout_s = 60.0;
   // How often a fresh map is taken and the path checked against it: each take copies and
   // inflates the map, which at 1 s costs more than the rest of the robot together.
   double map_period_s = 2.0;
@@ -73,6 +76,8 @@ class Navigator {
 
  private:
   void Fail(std::string reason);
+  // Extends the give-up time to what `path` takes at full speed, if that is longer.
+  void AllowFor(const std::vector<Point2>& path);
   bool PathBlocked() const;
   void Replan(const Pose2& pose);
 
@@ -83,6 +88,8 @@ class Navigator {
   Point2 goal_{0.0, 0.0};
   double tolerance_m_ = 0.0;
   double goal_start_s_ = 0.0;
+  double travel_s_ = 0.0;  // the longest path planned to the goal, at full speed
+  double max_speed_mps_ = 0.0;
   std::optional<double> last_map_s_;
   double last_plan_s_ = 0.0;
   bool planned_on_map_ = false;
