@@ -106,7 +106,6 @@ std::vector<MeshCell> AddCoveragePeaks(const MeshValues& depth, const MeshMask& 
       peaks.push_back(peak);
       MarkSeen(inside, fan, peak, seen);
     }
-    seen(deepest.row, deepest.col) = true;
   }
   return peaks;
 }
