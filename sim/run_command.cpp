@@ -46,7 +46,8 @@ void RunRun(const RunArguments& arguments) {
   }
   const ExperimentResult result = RunExperiment(*plan, settings);
   if (!arguments.out.empty()) {
-    const Result<Valid> written = WriteRunOutputs(arguments.out, *plan, result);
+    const Result<Valid> written =
+        WriteRunOutputs(arguments.out, *plan, result, settings.run.navigator.planning);
     if (!written) Fail(written.error().ToString());
     const Result<Valid> rendered = WriteRunRenders(arguments.out, result);
     if (!rendered) Fail(rendered.error().ToString());

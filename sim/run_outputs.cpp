@@ -59,12 +59,30 @@ std::string PlanningGridPgm(const PlanningGrid& grid) {
   return pgm;
 }
 
-std::string PlanningGridYaml(const PlanningGrid& grid, const std::string& image_file) {
+std::string MapServerYaml(const std::string& image_file, double resolution_m,
+                          const Point2& origin) {
   std::ostringstream yaml;
-  yaml << "image: " << image_file << "\nresolution: " << grid.resolution_m << "\norigin: ["
-       << grid.origin.x() << ", " << grid.origin.y() << ", 0.0]\nnegate: 0\n"
+  yaml << "image: " << image_file << "\nresolution: " << resolution_m << "\norigin: [" << origin.x()
+       << ", " << origin.y() << ", 0.0]\nnegate: 0\n"
        << "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
   return yaml.str();
+}
+
+std::string PlanningGridYaml(const PlanningGrid& grid, const std::string& image_file) {
+  return MapServerYaml(image_file, grid.resolution_m, grid.origin);
+}
+
+std::string TraversabilityPgm(const TraversabilityGrid& grid) {
+  std::string pgm =
+      "P5\n" + std::to_string(grid.width()) + " " + std::to_string(grid.height()) + "\n255\n";
+  for (int y = grid.height() - 1; y >= 0; --y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      const GridCoord cell{x, y};
+      const unsigned char pixel = grid.IsTraversable(cell) ? 254 : grid.IsOccupied(cell) ? 0 : 205;
+      pgm.push_back(static_cast<char>(pixel));
+    }
+  }
+  return pgm;
 }
 
 std::string PolygonsGeoJson(const MultiPolygon& polygons) {
@@ -78,16 +96,20 @@ std::string PolygonsGeoJson(const MultiPolygon& polygons) {
 }
 
 Result<Valid> WriteRunOutputs(const std::string& directory, const ExperimentPlan& plan,
-                              const ExperimentResult& result) {
+                              const ExperimentResult& result, const PathPlanningOptions& planning) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error) return InputError{directory, "cannot be created: " + error.message()};
   const std::filesystem::path root(directory);
+  const TraversabilityGrid traversable(result.final_map, planning);
   const std::pair<std::string, std::string> files[] = {
       {"metrics.json", ExperimentToJson(plan, result).dump(2) + "\n"},
       {"trajectory.csv", TrajectoryCsv(result.record)},
       {"map.pgm", PlanningGridPgm(result.final_map)},
       {"map.yaml", PlanningGridYaml(result.final_map, "map.pgm")},
+      {"traversable.pgm", TraversabilityPgm(traversable)},
+      {"traversable.yaml",
+       MapServerYaml("traversable.pgm", traversable.resolution(), traversable.origin())},
       {"polygons.geojson", PolygonsGeoJson(result.final_polygons)},
   };
   for (const auto& [name, text] : files) {

@@ -49,6 +49,18 @@ rows = list(csv.DictReader(open(t + "/run/trajectory.csv")))
 assert len(rows) == m["counts"]["scans"] and "est_x" in rows[0]
 assert open(t + "/run/map.pgm", "rb").read(2) == b"P5"
 assert "image: map.pgm" in open(t + "/run/map.yaml").read()
+header, pixels = open(t + "/run/traversable.pgm", "rb").read().split(b"\n255\n", 1)
+width, height = map(int, header.split()[1:3])
+assert len(pixels) == width * height and set(pixels) <= {0, 205, 254}, set(pixels)
+lines = dict(l.split(": ", 1) for l in open(t + "/run/traversable.yaml").read().splitlines())
+resolution = float(lines["resolution"])
+origin = [float(v) for v in lines["origin"].strip("[]").split(",")]
+assert lines["image"] == "traversable.pgm" and abs(resolution - 0.1) < 1e-9, lines
+# The robot started at the most open spot: its centre may stand there.
+col = int((m["start"][0] - origin[0]) // resolution)
+row = height - 1 - int((m["start"][1] - origin[1]) // resolution)
+assert pixels[row * width + col] == 254, pixels[row * width + col]
+assert 0 in set(pixels) and 205 in set(pixels)
 assert json.load(open(t + "/run/polygons.geojson"))["type"] == "MultiPolygon"'
 check "bench" 0 "$bin/sceam-sim" bench --plans "$tmp/house.json" --houses 1 --house-rooms 2 \
   --strategies sceam,hybrid50 --runs 2 --jobs 2 --out "$tmp/bench" "${coarse[@]}"
