@@ -18,6 +18,17 @@ nlohmann::json RingCoordinates(const Ring& ring) {
   return points;
 }
 
+// A binary PGM of a grid whose row 0 is at the bottom, first row on top as map_server
+// reads it; pixel(x, y) gives each cell's grey.
+template <class Pixel>
+std::string TopDownPgm(int width, int height, Pixel pixel) {
+  std::string pgm = "P5\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
+  for (int y = height - 1; y >= 0; --y) {
+    for (int x = 0; x < width; ++x) pgm.push_back(static_cast<char>(pixel(x, y)));
+  }
+  return pgm;
+}
+
 }  // namespace
 
 Result<Valid> WriteTextFile(const std::string& path, const std::string& text) {
@@ -42,21 +53,15 @@ std::string TrajectoryCsv(const RunRecord& record) {
 }
 
 std::string PlanningGridPgm(const PlanningGrid& grid) {
-  // map_saver's trinary convention: 0 occupied, 254 free, 205 unknown; first row on top.
-  std::string pgm =
-      "P5\n" + std::to_string(grid.width) + " " + std::to_string(grid.height) + "\n255\n";
+  // map_saver's trinary convention: 0 occupied, 254 free, 205 unknown.
   const CellThresholds thresholds;
-  for (int y = grid.height - 1; y >= 0; --y) {
-    for (int x = 0; x < grid.width; ++x) {
-      const std::int8_t value = grid.values[grid.Index({x, y})];
-      const unsigned char pixel = CellThresholds::IsUnknown(value) ? 205
-                                  : thresholds.IsOccupied(value)   ? 0
-                                  : value < 20                     ? 254
-                                                                   : 205;
-      pgm.push_back(static_cast<char>(pixel));
-    }
-  }
-  return pgm;
+  return TopDownPgm(grid.width, grid.height, [&](int x, int y) {
+    const std::int8_t value = grid.values[grid.Index({x, y})];
+    return CellThresholds::IsUnknown(value) ? 205
+           : thresholds.IsOccupied(value)   ? 0
+           : value < 20                     ? 254
+                                            : 205;
+  });
 }
 
 std::string MapServerYaml(const std::string& image_file, double resolution_m,
@@ -73,16 +78,10 @@ std::string PlanningGridYaml(const PlanningGrid& grid, const std::string& image_
 }
 
 std::string TraversabilityPgm(const TraversabilityGrid& grid) {
-  std::string pgm =
-      "P5\n" + std::to_string(grid.width()) + " " + std::to_string(grid.height()) + "\n255\n";
-  for (int y = grid.height() - 1; y >= 0; --y) {
-    for (int x = 0; x < grid.width(); ++x) {
-      const GridCoord cell{x, y};
-      const unsigned char pixel = grid.IsTraversable(cell) ? 254 : grid.IsOccupied(cell) ? 0 : 205;
-      pgm.push_back(static_cast<char>(pixel));
-    }
-  }
-  return pgm;
+  return TopDownPgm(grid.width(), grid.height(), [&](int x, int y) {
+    const GridCoord cell{x, y};
+    return grid.IsTraversable(cell) ? 254 : grid.IsOccupied(cell) ? 0 : 205;
+  });
 }
 
 std::string PolygonsGeoJson(const MultiPolygon& polygons) {

@@ -89,20 +89,28 @@ TEST(NavigatorTest, AReachedGoalMovedFurtherOnIsSetOutForAgain) {
   EXPECT_GT((drive.pose().Translation() - first_stop).norm(), 0.5);
 }
 
-TEST(NavigatorTest, GivesUpOnceThePathShouldHaveBeenDrivenAndTheTimeoutMore) {
-  const World world(testing::TwoRoomPlan());
+// Sets out from (1, 1) for the other room's (7, 3) on the plan itself as map, and keeps the
+// robot where it is (its wheels stuck, or its body against clutter the map does not show)
+// until a verdict or limit_s.
+Outcome FailWithoutMoving(const NavigatorOptions& options, double limit_s) {
   const PlanningGrid map = RasterizeFloorPlan(testing::TwoRoomPlan(), 0.05);
-  NavigatorOptions options;
-  options.timeout_s = 5.0;
-  options.stuck_timeout_s = 1000.0;  // the wheels are stuck; only the give-up time may fire
   Navigator navigator(options, DriveOptions{});
   navigator.SetGoal({7.0, 3.0}, {}, {1.0, 1.0}, 0.0);
   navigator.UpdateMap(map, {1.0, 1.0, 0.0}, 0.0);
-  NavigationStatus status;
-  double t = 0.0;
-  for (; t < 100.0 && status.state != NavigationState::kFailed; t += 0.1) {
-    status = navigator.Update({1.0, 1.0, 0.0}, t);
+  Outcome outcome;
+  outcome.pose = {1.0, 1.0, 0.0};
+  for (; outcome.time_s < limit_s && outcome.status.state != NavigationState::kFailed;
+       outcome.time_s += 0.1) {
+    outcome.status = navigator.Update(outcome.pose, outcome.time_s);
   }
+  return outcome;
+}
+
+TEST(NavigatorTest, GivesUpOnceThePathShouldHaveBeenDrivenAndTheTimeoutMore) {
+  NavigatorOptions options;
+  options.timeout_s = 5.0;
+  options.stuck_timeout_s = 1000.0;  // only the give-up time may fire
+  const auto [status, t, pose] = FailWithoutMoving(options, 100.0);
   ASSERT_EQ(status.state, NavigationState::kFailed);
   EXPECT_NE(status.reason.find("5 s more than its path takes"), std::string::npos) << status.reason;
   EXPECT_FALSE(status.stuck);
@@ -113,16 +121,7 @@ TEST(NavigatorTest, GivesUpOnceThePathShouldHaveBeenDrivenAndTheTimeoutMore) {
 }
 
 TEST(NavigatorTest, ARobotThatStopsMovingFailsAsStuck) {
-  const PlanningGrid map = RasterizeFloorPlan(testing::TwoRoomPlan(), 0.05);
-  Navigator navigator(NavigatorOptions{}, DriveOptions{});
-  navigator.SetGoal({7.0, 3.0}, {}, {1.0, 1.0}, 0.0);
-  navigator.UpdateMap(map, {1.0, 1.0, 0.0}, 0.0);
-  // Commanded on, the body does not move (against clutter the map does not show).
-  NavigationStatus status;
-  double t = 0.0;
-  for (; t < 30.0 && status.state != NavigationState::kFailed; t += 0.1) {
-    status = navigator.Update({1.0, 1.0, 0.0}, t);
-  }
+  const auto [status, t, pose] = FailWithoutMoving(NavigatorOptions{}, 30.0);
   ASSERT_EQ(status.state, NavigationState::kFailed);
   EXPECT_TRUE(status.stuck) << status.reason;
   EXPECT_NE(status.reason.find("stuck"), std::string::npos) << status.reason;
