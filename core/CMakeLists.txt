@@ -74,6 +74,7 @@ add_library(sceam_core
   src/scan_matching/scan_normals.cpp
   src/simulation/differential_drive.cpp
   src/simulation/exploration_run.cpp
+  src/simulation/explorable_space.cpp
   src/simulation/house_generator.cpp
   src/simulation/in_process_exploration_service.cpp
   src/simulation/map_coverage.cpp

@@ -38,6 +38,10 @@ std::vector<MetricColumn> BenchColumns() {
   using R = const ExperimentResult&;
   return {
       {"area_explored_percent", "area %", 1, [](R r) { return Percent(r.metrics.area_explored); }},
+      {"explorable_percent", "explorable %", 1,
+       [](R r) { return Percent(r.metrics.explorable_fraction); }},
+      {"area_of_explorable_percent", "area of explorable %", 1,
+       [](R r) { return Percent(r.metrics.area_explored_of_explorable); }},
       {"false_free_percent", "false free %", 2, [](R r) { return r.metrics.false_free_percent; }},
       {"completed_percent", "done %", 0, [](R r) { return r.metrics.completed ? 100.0 : 0.0; }},
       {"rooms_visited_percent", "rooms %", 1,

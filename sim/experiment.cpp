@@ -9,6 +9,21 @@
 
 namespace sceam::sim {
 
+const std::vector<std::uint8_t>& ExplorableMemo::Get(const World& world, double resolution_m,
+                                                     const Point2& start,
+                                                     const ExplorableOptions& options) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (const std::unique_ptr<Entry>& entry : entries_) {
+    if (entry->resolution_m == resolution_m && entry->start == start && entry->options == options) {
+      return entry->cells;
+    }
+  }
+  entries_.push_back(std::make_unique<Entry>(Entry{
+      resolution_m, start, options,
+      ExplorableCells(world, CoverageTruth(world.free_space(), resolution_m), start, options)}));
+  return entries_.back()->cells;
+}
+
 ExperimentPlan PrepareExperimentPlan(std::string name, MultiPolygon free_space, RoomMap rooms,
                                      std::string room_truth) {
   ExperimentPlan plan;
@@ -38,6 +53,10 @@ ExperimentResult RunExperiment(const ExperimentPlan& plan, const ExperimentSetti
   seeded.strategy_options.viewpoints.sampling.seed = settings.seed;
   // The robot plans its paths as the strategy reaches its goals.
   seeded.run.navigator.planning = seeded.strategy_options.goals.paths;
+  // The ceiling is this robot's: its body, its planner, its LIDAR.
+  seeded.metrics.explorable.paths = seeded.run.navigator.planning;
+  seeded.metrics.explorable.range_max_m = seeded.run.lidar.range_max_m;
+  seeded.metrics.explorable.beams = seeded.run.lidar.beams;
   std::unique_ptr<ExplorationService> service =
       seeded.make_service ? seeded.make_service(seeded)
                           : std::make_unique<InProcessExplorationService>(
@@ -58,8 +77,14 @@ ExperimentResult RunExperiment(const ExperimentPlan& plan, const ExperimentSetti
   } else {
     result.error = !map ? map.error().ToString() : polygons.error().ToString();
   }
+  const std::vector<std::uint8_t>* explorable = nullptr;
+  if (plan.explorable && result.final_map.resolution_m > 0.0) {
+    explorable =
+        &plan.explorable->Get(*plan.world, result.final_map.resolution_m,
+                              result.record.start.Translation(), seeded.metrics.explorable);
+  }
   result.metrics = ComputeRunMetrics(*plan.world, result.record, result.final_map,
-                                     plan.truth_viewpoints, seeded.metrics);
+                                     plan.truth_viewpoints, seeded.metrics, explorable);
   result.timings = timed.timings();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -21,12 +22,33 @@
 
 namespace sceam::sim {
 
+// A plan's explorable cells (ExplorableCells), computed by the first run that asks and
+// handed to the others: they depend only on the world, the start, the map's resolution and
+// the robot, the same for every strategy and seed of a bench, and cost a quarter of a
+// second on a 10-room house. Thread-safe.
+class ExplorableMemo {
+ public:
+  const std::vector<std::uint8_t>& Get(const World& world, double resolution_m, const Point2& start,
+                                       const ExplorableOptions& options);
+
+ private:
+  struct Entry {
+    double resolution_m;
+    Point2 start;
+    ExplorableOptions options;
+    std::vector<std::uint8_t> cells;
+  };
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<Entry>> entries_;  // stable addresses for the callers
+};
+
 // A plan made ready once and shared (read-only) by every run on it, across threads.
 struct ExperimentPlan {
   std::string name;
   std::string room_truth;  // where its rooms came from: generated, houseexpo, ipa, none
   std::shared_ptr<const World> world;
   std::vector<Point2> truth_viewpoints;  // DetectViewpoints of the complete plan
+  std::shared_ptr<ExplorableMemo> explorable = std::make_shared<ExplorableMemo>();
 };
 
 ExperimentPlan PrepareExperimentPlan(std::string name, MultiPolygon free_space, RoomMap rooms,

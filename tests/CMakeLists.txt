@@ -47,6 +47,7 @@ add_executable(core_tests
   core/scan_matching/scan_matcher_test.cpp
   core/simulation/differential_drive_test.cpp
   core/simulation/exploration_run_test.cpp
+  core/simulation/explorable_space_test.cpp
   core/simulation/house_generator_test.cpp
   core/simulation/map_coverage_test.cpp
   core/simulation/navigator_test.cpp

@@ -76,6 +76,43 @@ TEST_F(ExperimentTest, SameSeedSameMetricsJsonButTheWallClock) {
   EXPECT_NE(WithoutWallClock(ExperimentToJson(*plan_, other)).dump(), WithoutWallClock(a).dump());
 }
 
+// Room A 4 m x 4 m, room B 2 m x 4 m, and between them a door narrower than the robot:
+// each room is explorable from inside and the other only through the door.
+TEST(ExperimentExplorableTest, EachStartOnAPlanGetsItsOwnCeiling) {
+  MultiPolygon narrow_door{{{{0, 0},
+                             {4, 0},
+                             {4, 1.85},
+                             {4.2, 1.85},
+                             {4.2, 0},
+                             {6.2, 0},
+                             {6.2, 4},
+                             {4.2, 4},
+                             {4.2, 2.15},
+                             {4, 2.15},
+                             {4, 4},
+                             {0, 4}},
+                            {}}};
+  const ExperimentPlan plan =
+      PrepareExperimentPlan("narrow_door", std::move(narrow_door), {}, "none");
+  ExperimentSettings settings = Coarse(StrategyPreset::kNearestFrontier, 1);
+  settings.run.max_sim_time_s = 60.0;
+  settings.run.start = Pose2{2.0, 2.0, 0.0};
+  const ExperimentResult from_a = RunExperiment(plan, settings);
+  settings.run.start = Pose2{5.2, 2.0, 0.0};
+  const ExperimentResult from_b = RunExperiment(plan, settings);
+  settings.run.start = Pose2{2.0, 2.0, 0.0};
+  settings.seed = 2;
+  const ExperimentResult from_a_again = RunExperiment(plan, settings);
+  // Either room sees most of the other through the door, not all of it, and not the same.
+  for (const ExperimentResult* result : {&from_a, &from_b}) {
+    EXPECT_GT(result->metrics.explorable_fraction, 0.8);
+    EXPECT_LT(result->metrics.explorable_fraction, 0.95);
+  }
+  EXPECT_NE(from_b.metrics.explorable_fraction, from_a.metrics.explorable_fraction);
+  EXPECT_EQ(from_a_again.metrics.explorable_fraction, from_a.metrics.explorable_fraction);
+  EXPECT_GE(from_a.metrics.area_explored_of_explorable, from_a.metrics.area_explored);
+}
+
 // A real office map (ROS map_server): nearest frontier drives into a narrow passage at
 // its west end that the map then closes behind it (every frontier left unreachable, at
 // 75 % of the area). Seed 1, planning every 2 s while driving.

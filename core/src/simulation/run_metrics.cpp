@@ -70,13 +70,23 @@ void CountGoals(const World& world, const RunRecord& record,
 RunMetrics ComputeRunMetrics(const World& world, const RunRecord& record,
                              const PlanningGrid& final_map,
                              const std::vector<Point2>& truth_viewpoints,
-                             const RunMetricsOptions& options) {
+                             const RunMetricsOptions& options,
+                             const std::vector<std::uint8_t>* explorable) {
   RunMetrics metrics;
-  const MapCoverage coverage = ComputeMapCoverage(world.free_space(), final_map, options.coverage);
+  std::vector<std::uint8_t> computed;
+  if (!explorable && final_map.resolution_m > 0.0) {
+    computed = ExplorableCells(world, CoverageTruth(world.free_space(), final_map.resolution_m),
+                               record.start.Translation(), options.explorable);
+  }
+  const MapCoverage coverage = ComputeMapCoverage(world.free_space(), final_map, options.coverage,
+                                                  explorable ? *explorable : computed);
   metrics.area_explored = coverage.ExploredFraction();
   metrics.false_free_percent = coverage.FalseFreePercent();
   metrics.explored_area_m2 = coverage.explored_cells * coverage.cell_area_m2;
   metrics.true_free_area_m2 = coverage.true_free_cells * coverage.cell_area_m2;
+  metrics.explorable_fraction = coverage.ExplorableFraction();
+  metrics.explorable_area_m2 = coverage.explorable_cells * coverage.cell_area_m2;
+  metrics.area_explored_of_explorable = coverage.ExploredOfExplorable();
   metrics.path_length_m = record.path_length_m;
   metrics.sim_time_s = record.sim_time_s;
   metrics.decisions = record.decisions;

@@ -119,6 +119,11 @@ TEST(ExplorationRunSeedTest, ADoorNarrowerThanTheRobotEndsWithAFailedGoalAndARea
   EXPECT_FALSE(failed->reason.empty());
   EXPECT_GT(failed->position.x(), 4.0);  // the goal lay beyond the door
   EXPECT_FALSE(result.record.stop_message.empty());
+  // Part of room B was never in sight of a place the robot fits: the ceiling says so, and
+  // what the robot mapped is the larger share of it.
+  EXPECT_LT(result.metrics.explorable_fraction, 0.95);
+  EXPECT_GT(result.metrics.explorable_fraction, 0.5);
+  EXPECT_GT(result.metrics.area_explored_of_explorable, result.metrics.area_explored);
 }
 
 }  // namespace

@@ -67,6 +67,8 @@ struct CellThresholds {
   bool IsOccupied(std::int8_t value) const { return value >= 0 && value >= occupied * 100.0; }
   bool IsOpen(std::int8_t value) const { return value >= 0 && value < occupied * 100.0; }
   static bool IsUnknown(std::int8_t value) { return value < 0; }
+
+  friend bool operator==(const CellThresholds&, const CellThresholds&) = default;
 };
 
 // A grid of `width` x `height` cells, all `value`, with the given corner.

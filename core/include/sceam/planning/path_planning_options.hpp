@@ -17,6 +17,8 @@ struct PathPlanningOptions {
   // A goal inside an obstacle's inflation moves to the nearest traversable cell this close,
   // or is dropped. Also applied to the robot's own cell.
   double goal_snap_radius_m = 0.5;
+
+  friend bool operator==(const PathPlanningOptions&, const PathPlanningOptions&) = default;
 };
 
 }  // namespace sceam

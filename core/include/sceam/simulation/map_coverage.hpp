@@ -9,6 +9,8 @@
 // neither required nor held against the map.
 
 #include <cstddef>
+#include <cstdint>
+#include <span>
 
 #include "sceam/geometry/polygon.hpp"
 #include "sceam/grid/planning_grid.hpp"
@@ -26,13 +28,23 @@ struct MapCoverage {
   std::size_t explored_cells = 0;     // truly free and marked free
   std::size_t marked_free_cells = 0;  // every cell the map marks free
   std::size_t false_free_cells = 0;   // marked free, centre in a wall or outside
+  // With an explorable mask (ExplorableCells), else 0.
+  std::size_t explorable_cells = 0;
+  std::size_t explored_explorable_cells = 0;
   double cell_area_m2 = 0.0;
 
   double ExploredFraction() const;
   double FalseFreePercent() const;
+  double ExplorableFraction() const;    // explorable of the true free cells
+  double ExploredOfExplorable() const;  // explored of the explorable cells
 };
 
+// The truth the map is compared with, at `resolution_m` on the map's lattice.
+PlanningGrid CoverageTruth(const MultiPolygon& free_space, double resolution_m);
+
+// `explorable`: empty, or a flag per cell of CoverageTruth(free_space, map.resolution_m).
 MapCoverage ComputeMapCoverage(const MultiPolygon& free_space, const PlanningGrid& map,
-                               const CoverageOptions& options = {});
+                               const CoverageOptions& options = {},
+                               std::span<const std::uint8_t> explorable = {});
 
 }  // namespace sceam

@@ -4,11 +4,13 @@
 // world, the run's record and the final map, so it repeats exactly for a seed; the wall
 // clock (decision compute time) is measured by the caller and kept apart.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "sceam/grid/planning_grid.hpp"
+#include "sceam/simulation/explorable_space.hpp"
 #include "sceam/simulation/map_coverage.hpp"
 #include "sceam/simulation/oracle_tour.hpp"
 #include "sceam/simulation/path_repetition.hpp"
@@ -21,6 +23,7 @@ struct RunMetricsOptions {
   CoverageOptions coverage;
   PathRepetitionOptions repetition;
   OracleTourOptions oracle;
+  ExplorableOptions explorable;
 };
 
 struct RunMetrics {
@@ -28,6 +31,11 @@ struct RunMetrics {
   double false_free_percent = 0.0;
   double explored_area_m2 = 0.0;
   double true_free_area_m2 = 0.0;
+  // The ceiling (ExplorableCells): the fraction of the true free cells a robot of the
+  // planning radius could have seen from where it fits, and the area explored of those.
+  double explorable_fraction = 0.0;
+  double explorable_area_m2 = 0.0;
+  double area_explored_of_explorable = 0.0;
   double path_length_m = 0.0;
   double sim_time_s = 0.0;
   int decisions = 0;
@@ -53,9 +61,12 @@ struct RunMetrics {
 };
 
 // `truth_viewpoints`: DetectViewpoints of the complete plan (the viewpoint issue's).
+// `explorable`: ExplorableCells for this world, start, map resolution and options.explorable
+// when the caller keeps it between runs (it is the costliest metric); computed otherwise.
 RunMetrics ComputeRunMetrics(const World& world, const RunRecord& record,
                              const PlanningGrid& final_map,
                              const std::vector<Point2>& truth_viewpoints,
-                             const RunMetricsOptions& options = {});
+                             const RunMetricsOptions& options = {},
+                             const std::vector<std::uint8_t>* explorable = nullptr);
 
 }  // namespace sceam
