@@ -30,23 +30,44 @@ const MultiPolygon& HousePlan() {
   return plan;
 }
 
+std::vector<std::uint8_t> SharedFile(const std::string& path) {
+  std::ifstream file(std::string(SCEAM_SHARED_DIR) + path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
+}
+
+// A bare image: free is white (grey >= 250), as the simulator reads it.
+MapMetadata BareImage() {
+  MapMetadata map;
+  map.resolution_m = 0.05;
+  map.free_thresh = 5.5 / 255.0;
+  return map;
+}
+
 // ipa_room_segmentation's office_g at 5 cm per pixel: 2 500 m², 36 rooms, 120 m across.
 const MultiPolygon& OfficePlan() {
   static const MultiPolygon plan = [] {
-    std::ifstream file(std::string(SCEAM_SHARED_DIR) +
-                           "/data/room_segmentation/ipa_room_segmentation/office_g/office_g.png",
-                       std::ios::binary);
-    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)),
-                                          std::istreambuf_iterator<char>());
-    // A bare image: free is white (grey >= 250), as the simulator reads it.
-    MapMetadata map;
-    map.resolution_m = 0.05;
-    map.free_thresh = 5.5 / 255.0;
-    Result<MultiPolygon> parsed = ParseRasterFloorPlan(bytes, map);
+    Result<MultiPolygon> parsed = ParseRasterFloorPlan(
+        SharedFile("/data/room_segmentation/ipa_room_segmentation/office_g/office_g.png"),
+        BareImage());
     if (!parsed) std::abort();
     return *parsed;
   }();
   return plan;
+}
+
+// Reading a SLAM image into a polygon: ipa's lab_b test map, whose free space holds ~3,000
+// clutter islands (26 s before the one-outer union skipped Clipper's tree).
+void BM_TraceSlamImage(benchmark::State& state) {
+  const std::vector<std::uint8_t> bytes =
+      SharedFile("/data/floorplans/ipa_test_maps_no_gt/lab_b.png");
+  std::size_t holes = 0;
+  for (auto _ : state) {
+    Result<MultiPolygon> parsed = ParseRasterFloorPlan(bytes, BareImage());
+    if (!parsed) std::abort();
+    holes = parsed->front().holes.size();
+    benchmark::DoNotOptimize(parsed->data());
+  }
+  state.counters["holes"] = static_cast<double>(holes);
 }
 
 ViewpointOptions MethodAt(int samples, int mesh, bool variance) {
@@ -121,6 +142,7 @@ BENCHMARK(BM_Method1000x500)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Method1000x500WithVariance)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Defaults)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DefaultsOfficeFloor)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TraceSlamImage)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PredictMean)->Args({300, 100})->Args({1000, 500})->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -26,6 +26,7 @@ add_executable(core_tests
   core/peaks/peak_local_max_test.cpp
   core/peaks/prominence_peaks_test.cpp
   core/polygon/douglas_peucker_test.cpp
+  core/polygon/polygon_ops_test.cpp
   core/polygon/polygon_preparation_test.cpp
   core/render/bar_chart_test.cpp
   core/render/bitmap_font_test.cpp

@@ -3,8 +3,10 @@
 
 #include <polyclipping/clipper.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace sceam {
 namespace {
@@ -62,10 +64,41 @@ MultiPolygon FromTree(const ClipperLib::PolyTree& tree) {
   return out;
 }
 
+// A single outer contour with its holes, from Clipper's flat output; none unless exactly
+// one outer came out. The rings keep Clipper's order, which is also the order of the holes
+// in its tree output, so both give the same polygon.
+std::optional<MultiPolygon> SingleOuterFromPaths(const ClipperLib::Paths& rings) {
+  std::optional<std::size_t> outer;
+  for (std::size_t i = 0; i < rings.size(); ++i) {
+    if (rings[i].size() < 3 || !ClipperLib::Orientation(rings[i])) continue;
+    if (outer) return std::nullopt;
+    outer = i;
+  }
+  if (!outer) return std::nullopt;
+  MultiPolygon out{Polygon{ToRing(rings[*outer]), {}}};
+  for (std::size_t i = 0; i < rings.size(); ++i) {
+    if (i != *outer && rings[i].size() >= 3) out.front().holes.push_back(ToRing(rings[i]));
+  }
+  OrientRings(out);
+  return out;
+}
+
 MultiPolygon UnionOfPaths(const ClipperLib::Paths& paths) {
   ClipperLib::Clipper clipper;
   clipper.StrictlySimple(true);
   clipper.AddPaths(paths, ClipperLib::ptSubject, true);
+  // Building the tree, Clipper looks for the owner of every ring a split creates among all
+  // rings (FixupFirstLefts), which is quadratic: 26 s for a SLAM image whose free space has
+  // 3,000 clutter islands. One outer contour in, and usually out, needs no tree: every
+  // other ring is its hole.
+  const auto outers = std::count_if(paths.begin(), paths.end(), [](const ClipperLib::Path& path) {
+    return path.size() >= 3 && ClipperLib::Orientation(path);
+  });
+  if (outers == 1) {
+    ClipperLib::Paths rings;
+    clipper.Execute(ClipperLib::ctUnion, rings, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+    if (std::optional<MultiPolygon> single = SingleOuterFromPaths(rings)) return *single;
+  }
   ClipperLib::PolyTree tree;
   clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
   return FromTree(tree);
