@@ -55,8 +55,8 @@ const MultiPolygon& OfficePlan() {
   return plan;
 }
 
-// Reading a SLAM image into a polygon: ipa's lab_b test map, whose free space holds ~3,000
-// clutter islands (26 s before the one-outer union skipped Clipper's tree).
+// Reading a SLAM image into a polygon: ipa's lab_b test map, whose free space holds 2,581
+// clutter islands (26 s before the one-outer union skipped Clipper's tree; 0.58 s after).
 void BM_TraceSlamImage(benchmark::State& state) {
   const std::vector<std::uint8_t> bytes =
       SharedFile("/data/floorplans/ipa_test_maps_no_gt/lab_b.png");

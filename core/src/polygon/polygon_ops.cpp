@@ -89,7 +89,7 @@ MultiPolygon UnionOfPaths(const ClipperLib::Paths& paths) {
   clipper.AddPaths(paths, ClipperLib::ptSubject, true);
   // Building the tree, Clipper looks for the owner of every ring a split creates among all
   // rings (FixupFirstLefts), which is quadratic: 26 s for a SLAM image whose free space has
-  // 3,000 clutter islands. One outer contour in, and usually out, needs no tree: every
+  // 2,581 clutter islands (ipa lab_b). One outer contour in, and usually out, needs no tree: every
   // other ring is its hole.
   const auto outers = std::count_if(paths.begin(), paths.end(), [](const ClipperLib::Path& path) {
     return path.size() >= 3 && ClipperLib::Orientation(path);

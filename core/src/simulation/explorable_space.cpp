@@ -1,5 +1,6 @@
 #include "sceam/simulation/explorable_space.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>

@@ -4,10 +4,9 @@
 // from somewhere a robot of the planning radius can drive to from the start, on the true
 // plan. A floor plan drawn from a SLAM image can hold free space behind passages narrower
 // than the robot, or reached only by one-pixel ray streaks; this ceiling tells those cells
-// apart from the ones a strategy left unexplored (ipa lab_b: 46 % of its free space
-// explored, by every strategy about as much).
+// apart from the ones a strategy left unexplored (map_05_03_2019_4: 89.7 % explorable,
+// every strategy stopped at 83-84 %; every polygon plan of the bench: 100 %).
 
-#include <cstddef>
 #include <cstdint>
 #include <vector>
 
