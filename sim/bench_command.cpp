@@ -72,6 +72,7 @@ void WriteOutputs(const std::string& out, const std::string& markdown,
   const std::pair<std::string, std::string> files[] = {
       {"summary.md", markdown},
       {"summary.csv", BenchSummaryCsv(results, strategies)},
+      {"by_plan.md", BenchByPlanMarkdown(results, strategies)},
       {"runs.csv", BenchRunsCsv(results)},
       {"runs.jsonl", lines.str()},
   };
@@ -128,8 +129,9 @@ void AddBenchCommand(CLI::App& app) {
       ->check(CLI::Range(1, 1000));
   command->add_option("--jobs", arguments->jobs, "Parallel runs")->check(CLI::Range(1, 64));
   command->add_option("--seed", arguments->seed, "Seed of the first run");
-  command->add_option("--out", arguments->out,
-                      "Directory for summary.md, summary.csv, runs.csv, runs.jsonl, charts/*.png");
+  command->add_option(
+      "--out", arguments->out,
+      "Directory for summary.md, summary.csv, by_plan.md, runs.csv, runs.jsonl, charts/*.png");
   command->add_option("--houses", arguments->houses, "Also this many generated houses")
       ->check(CLI::Range(0, 1000));
   command->add_option("--house-rooms", arguments->house_rooms, "Rooms of each generated house")

@@ -1,5 +1,6 @@
 #include "bench_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
@@ -124,6 +125,57 @@ std::string BenchSummaryCsv(const std::vector<ExperimentResult>& results,
     }
   }
   return csv.str();
+}
+
+std::string BenchByPlanMarkdown(const std::vector<ExperimentResult>& results,
+                                const std::vector<StrategyPreset>& strategies) {
+  std::vector<std::string> plans;
+  for (const ExperimentResult& result : results) {
+    if (std::find(plans.begin(), plans.end(), result.plan) == plans.end()) {
+      plans.push_back(result.plan);
+    }
+  }
+  const MetricColumn shown[] = {
+      {"", "area %", 1, [](const ExperimentResult& r) { return Percent(r.metrics.area_explored); }},
+      {"", "of explorable %", 1,
+       [](const ExperimentResult& r) { return Percent(r.metrics.area_explored_of_explorable); }},
+      {"", "rooms %", 0,
+       [](const ExperimentResult& r) { return Percent(r.metrics.rooms_visited_fraction); }},
+      {"", "path m", 1,
+       [](const ExperimentResult& r) { return std::optional<double>(r.metrics.path_length_m); }},
+  };
+  std::ostringstream table;
+  table << "| plan | explorable % |";
+  for (StrategyPreset strategy : strategies) {
+    table << " " << ToString(strategy) << ": area % / of explorable % / rooms % / path m |";
+  }
+  table << "\n|---|---|";
+  for (std::size_t i = 0; i < strategies.size(); ++i) table << "---|";
+  table << "\n";
+  const MetricColumn explorable{
+      "", "", 1, [](const ExperimentResult& r) { return Percent(r.metrics.explorable_fraction); }};
+  for (const std::string& plan : plans) {
+    std::vector<const ExperimentResult*> of_plan;
+    for (const ExperimentResult& result : results) {
+      if (result.plan == plan) of_plan.push_back(&result);
+    }
+    table << "| " << plan << " | " << Format(Summarise(of_plan, explorable).mean, 1) << " |";
+    for (StrategyPreset strategy : strategies) {
+      std::vector<const ExperimentResult*> runs;
+      for (const ExperimentResult* result : of_plan) {
+        if (result->strategy == strategy) runs.push_back(result);
+      }
+      std::string cell;
+      for (const MetricColumn& column : shown) {
+        const MetricStatistics statistics = Summarise(runs, column);
+        if (!cell.empty()) cell += " / ";
+        cell += statistics.count == 0 ? "–" : Format(statistics.mean, column.decimals);
+      }
+      table << " " << cell << " |";
+    }
+    table << "\n";
+  }
+  return table.str();
 }
 
 std::string BenchRunsCsv(const std::vector<ExperimentResult>& results) {

@@ -38,5 +38,10 @@ std::string BenchMarkdown(const std::vector<ExperimentResult>& results,
 std::string BenchSummaryCsv(const std::vector<ExperimentResult>& results,
                             const std::vector<StrategyPreset>& strategies);
 std::string BenchRunsCsv(const std::vector<ExperimentResult>& results);
+// A row per plan (in the order of the results), a column per strategy: the means over its
+// seeds of area explored, area of the explorable, rooms stood in and path length. Where a
+// strategy fails is a plan, not a mean over plans.
+std::string BenchByPlanMarkdown(const std::vector<ExperimentResult>& results,
+                                const std::vector<StrategyPreset>& strategies);
 
 }  // namespace sceam::sim

@@ -54,5 +54,28 @@ TEST(BenchSummaryTest, MarkdownHasARowPerStrategyAndCsvARowPerRun) {
   EXPECT_NE(summary.find("sceam,path_length_m,10.000000,0.000000,1"), std::string::npos);
 }
 
+TEST(BenchSummaryTest, ByPlanHasARowPerPlanWithEachStrategysMeans) {
+  std::vector<ExperimentResult> results = {Result(StrategyPreset::kSceam, 0.9, 10.0, 1.0),
+                                           Result(StrategyPreset::kSceam, 0.7, 14.0, 0.5),
+                                           Result(StrategyPreset::kNearestFrontier, 0.8, 20.0, {})};
+  ExperimentResult other = Result(StrategyPreset::kSceam, 0.5, 30.0, {});
+  other.plan = "lab";
+  results.push_back(other);
+  for (ExperimentResult& result : results) {
+    result.metrics.explorable_fraction = result.plan == "lab" ? 0.8 : 1.0;
+    result.metrics.area_explored_of_explorable =
+        result.metrics.area_explored / result.metrics.explorable_fraction;
+  }
+  const std::string table =
+      BenchByPlanMarkdown(results, {StrategyPreset::kSceam, StrategyPreset::kNearestFrontier});
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 4) << table;
+  EXPECT_NE(table.find("| plan | 100.0 | 80.0 / 80.0 / 75 / 12.0 | 80.0 / 80.0 / – / 20.0 |"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| lab | 80.0 | 50.0 / 62.5 / – / 30.0 | – / – / – / – |"),
+            std::string::npos)
+      << table;
+}
+
 }  // namespace
 }  // namespace sceam::sim

@@ -69,7 +69,10 @@ md = open(t + "/bench/summary.md").read()
 assert "| sceam | 4 |" in md and "| hybrid50 | 4 |" in md, md
 assert len(open(t + "/bench/runs.csv").read().splitlines()) == 9
 assert len(open(t + "/bench/runs.jsonl").read().splitlines()) == 8
-assert "area_explored_percent" in open(t + "/bench/summary.csv").read()'
+assert "area_explored_percent" in open(t + "/bench/summary.csv").read()
+by_plan = open(t + "/bench/by_plan.md").read().splitlines()
+assert len(by_plan) == 4 and by_plan[0].startswith("| plan | explorable % | sceam: area %"), by_plan
+assert all(row.count(" / ") == 6 for row in by_plan[2:]), by_plan'
 expect "bench charts" '
 from PIL import Image
 for name in ["area_explored", "path_length", "sim_time", "rooms_visited"]:
