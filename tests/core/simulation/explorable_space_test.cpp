@@ -71,7 +71,7 @@ TEST(ExplorableSpaceTest, NothingIsExplorableFromAStartWithoutRoomForTheRobot) {
 
 TEST(ExplorableSpaceTest, ViewsEveryQuarterMetreSeeAsMuchAsViewsEveryPlanningCell) {
   // The default spacing is a lower bound of the ceiling: views from every reachable cell
-  // can only see more. In a house with pillars they see nothing the spaced ones miss.
+  // can only see more. In a house with pillars, at most 0.1 % more.
   HouseOptions house;
   house.rooms = 5;
   house.seed = 3;
