@@ -179,6 +179,11 @@ Result<MultiPolygon> TraceFreeSpace(const GreyImage& image, const MapMetadata& m
   if (!std::isfinite(map.resolution_m) || map.resolution_m <= 0.0) {
     return InputError{"resolution", "must be a positive finite number of metres per cell"};
   }
+  // Polygons are kept to 10 µm (polygon_ops): finer cells would merge into points.
+  constexpr double kMinResolutionM = 1e-3;
+  if (map.resolution_m < kMinResolutionM) {
+    return InputError{"resolution", "must be at least 0.001 m per cell"};
+  }
   if (!std::isfinite(map.origin_x_m) || !std::isfinite(map.origin_y_m) ||
       !std::isfinite(map.origin_yaw_rad)) {
     return InputError{"origin", "must be three finite numbers [x, y, yaw]"};
@@ -216,18 +221,30 @@ Result<MultiPolygon> TraceFreeSpace(const GreyImage& image, const MapMetadata& m
   // (see TraceBoundary); the islands go to it as holes.
   MultiPolygon traced;
   std::vector<Ring> holes;
+  const std::int64_t stride = static_cast<std::int64_t>(image.width) + 1;
   for (const std::vector<std::uint32_t>& corner_ring : corner_rings) {
     Ring ring;
     ring.reserve(corner_ring.size());
-    for (std::uint32_t corner : corner_ring) {
+    // Twice the ring's area in pixel units, exact: in metres a ring of pixels far smaller
+    // than its distance from the origin loses its sign to rounding (a fuzzed 0.5 nm
+    // resolution made every ring a hole, and no outer ring was left).
+    std::int64_t twice_area = 0;
+    for (std::size_t i = 0; i < corner_ring.size(); ++i) {
+      const std::uint32_t corner = corner_ring[i];
+      const std::uint32_t next = corner_ring[(i + 1) % corner_ring.size()];
+      // Rows run down the image and y up the map: y = height - row.
+      const std::int64_t x0 = corner % stride, y0 = image.height - corner / stride;
+      const std::int64_t x1 = next % stride, y1 = image.height - next / stride;
+      twice_area += x0 * y1 - x1 * y0;
       ring.push_back(CornerPosition(corner, image.width, image.height, map));
     }
-    if (SignedArea(ring) > 0.0) {
+    if (twice_area > 0) {
       traced.push_back(Polygon{std::move(ring), {}});
     } else {
       holes.push_back(std::move(ring));
     }
   }
+  if (traced.empty()) return ImageError("the free space traces to no outer boundary");
   traced.front().holes = std::move(holes);
   return Normalize(traced);
 }

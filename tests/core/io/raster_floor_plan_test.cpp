@@ -167,6 +167,25 @@ TEST_F(RasterFloorPlanTest, TracesFreeSquareInsideWallsAtItsMapPosition) {
   EXPECT_NEAR(box.max.y(), 0.5, 1e-4);
 }
 
+// 1 mm pixels 900 km from the origin: in metres the shoelace sum of a ring cancels to
+// rounding, so the outer ring is told from the holes on the pixel lattice. (The hole itself
+// may still be lost there: Normalize orients rings in metres.)
+TEST_F(RasterFloorPlanTest, TinyPixelsFarFromTheOriginKeepTheirOuterRing) {
+  std::vector<std::string> rows(6, "######");
+  for (int row = 1; row <= 4; ++row) rows[row] = "#....#";
+  rows[2] = "#.#..#";
+  for (int shift = 0; shift < 8; ++shift) {  // in metres, most of these flip the sign
+    const double origin = 9e5 + 0.377 * shift;
+    const Result<MultiPolygon> traced =
+        TraceFreeSpace(ImageFromRows(rows), Metadata(1e-3, origin, origin));
+    ASSERT_TRUE(traced.ok()) << traced.error().ToString();
+    ASSERT_EQ(traced->size(), 1u);
+    const BoundingBox box = Bounds(*traced);
+    EXPECT_NEAR(box.max.x() - box.min.x(), 0.004, 1e-5);
+    EXPECT_NEAR(box.max.y() - box.min.y(), 0.004, 1e-5);
+  }
+}
+
 TEST_F(RasterFloorPlanTest, ObstacleBlockBecomesOneHole) {
   std::vector<std::string> rows(12, "############");
   for (int row = 1; row <= 10; ++row)
@@ -284,6 +303,8 @@ TEST_F(RasterFloorPlanTest, RejectsMapsWithoutFreeSpaceOrTooManyVertices) {
       << dense.error().message;
 
   EXPECT_EQ(TraceFreeSpace(dotted, Metadata(0.0)).error().field, "resolution");
+  // Finer than the polygons' 10 µm could hold (a fuzzed 0.5 nm once left no outer ring).
+  EXPECT_EQ(TraceFreeSpace(dotted, Metadata(5e-10, -1.0, -2.0)).error().field, "resolution");
   // Coordinates near 1e300 once crashed the polygon clean-up; they are refused before it.
   const GreyImage free_square{3, 3, std::vector<std::uint8_t>(9, 254)};
   ASSERT_TRUE(TraceFreeSpace(free_square, Metadata(1000.0)).ok());
