@@ -569,7 +569,7 @@ components:
       properties:
         image_base64: {type: string, description: PGM (P2/P5) or PNG, base64 or a data URL.}
         image: {type: string, description: The YAML's file name; ignored.}
-        resolution: {type: number, exclusiveMinimum: 0}
+        resolution: {type: number, minimum: 0.001, description: Metres per pixel; finer than 1 mm is refused.}
         origin:
           type: array
           items: {type: number}
