@@ -151,6 +151,26 @@ TEST(ViewpointDetectorTest, VarianceIsComputedOnlyWhenAsked) {
 }
 
 // Parity with the reference: same plan, same training points, method preset.
+
+TEST(ViewpointDetectorTest, ZeroResidualsSkipTheFitAndGiveTheFittedMean) {
+  // The defaults train on the exact depth over the exact depth as prior mean: asking for
+  // the variance forces the fit, which must not move the mean by a bit.
+  ViewpointOptions options = ViewpointOptions::Defaults();
+  const ViewpointResult unfitted = DetectViewpoints(TwoRoomsWithDoor(), options);
+  options.mesh.compute_variance = true;
+  const ViewpointResult fitted = DetectViewpoints(TwoRoomsWithDoor(), options);
+  ASSERT_EQ(unfitted.mesh.mean.size(), fitted.mesh.mean.size());
+  EXPECT_TRUE((unfitted.mesh.mean == fitted.mesh.mean).all());
+  EXPECT_EQ(unfitted.viewpoints, fitted.viewpoints);
+
+  // Targets from the densified boundary differ from the exact prior: the fit still runs,
+  // and its residuals move the mean.
+  options.mesh.compute_variance = false;
+  options.depth.method = DepthMethod::kKdTree;
+  const ViewpointResult residual = DetectViewpoints(TwoRoomsWithDoor(), options);
+  ASSERT_EQ(residual.mesh.mean.size(), unfitted.mesh.mean.size());
+  EXPECT_GT((residual.mesh.mean - unfitted.mesh.mean).abs().maxCoeff(), 1e-4f);
+}
 class ReferenceParityTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ReferenceParityTest, SameViewpointsWithinOneMeshCell) {
