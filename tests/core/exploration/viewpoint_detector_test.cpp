@@ -100,6 +100,20 @@ TEST(ViewpointDetectorTest, LShapeHasOneViewpointPerArm) {
   }
 }
 
+TEST(ViewpointDetectorTest, TheDepthPriorStaysInsideTheMap) {
+  // The L's missing quadrant is 6 x 4 m of mesh outside the map, its far corner 4.25 m
+  // from the prepared boundary; inside, nothing is deeper than the 6 m wide arm's 3 m less
+  // the 0.25 m buffer.
+  const MultiPolygon lshape{Polygon{Ring{{0, 0}, {12, 0}, {12, 4}, {6, 4}, {6, 8}, {0, 8}}, {}}};
+  const ViewpointResult result = DetectViewpoints(lshape, ViewpointOptions::Defaults());
+  ASSERT_TRUE(result.mesh.inside.any());
+  ASSERT_FALSE(result.mesh.inside.all());
+  const float deepest_inside = result.mesh.inside.select(result.mesh.mean, 0.0f).maxCoeff();
+  EXPECT_NEAR(deepest_inside, 2.75f, 0.1f);
+  const float deepest_outside = result.mesh.inside.select(0.0f, result.mesh.mean).abs().maxCoeff();
+  EXPECT_LT(deepest_outside, 0.01f);
+}
+
 TEST(ViewpointDetectorTest, NoViewpointOnAPillar) {
   const MultiPolygon room{
       Polygon{Ring{{0, 0}, {12, 0}, {12, 12}, {0, 12}}, {Ring{{5, 5}, {5, 7}, {7, 7}, {7, 5}}}}};
