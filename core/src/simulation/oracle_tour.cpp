@@ -24,6 +24,10 @@ std::optional<OracleTour> ComputeOracleTour(const MultiPolygon& free_space, cons
   std::vector<int> cells{*start_cell};
   std::vector<Point2> kept;
   for (const Point2& viewpoint : viewpoints) {
+    if ((viewpoint - start).norm() < options.visited_at_start_m) {
+      ++tour.visited_at_start;
+      continue;
+    }
     const std::optional<int> cell = grid.NearestTraversable(viewpoint, snap);
     if (!cell || !std::isfinite(search.Distance(*cell))) {
       ++tour.unreachable;

@@ -27,5 +27,20 @@ TEST(OracleTourTest, ViewpointsBehindADoorTooNarrowAreLeftOut) {
   EXPECT_EQ(tour->unreachable, 1);
 }
 
+TEST(OracleTourTest, AViewpointAtTheStartIsVisitedBeforeTheTour) {
+  const MultiPolygon plan = testing::TwoRoomPlan();
+  const std::optional<OracleTour> alone = ComputeOracleTour(plan, {2.3, 2.0}, {{2.0, 2.0}});
+  ASSERT_TRUE(alone.has_value());
+  EXPECT_TRUE(alone->order.empty());
+  EXPECT_EQ(alone->visited_at_start, 1);
+
+  const std::optional<OracleTour> tour =
+      ComputeOracleTour(plan, {2.3, 2.0}, {{6.2, 2.0}, {2.0, 2.0}});
+  ASSERT_TRUE(tour.has_value());
+  ASSERT_EQ(tour->order.size(), 1u);
+  EXPECT_EQ(tour->order[0], Point2(6.2, 2.0));
+  EXPECT_NEAR(tour->length_m, 3.9, 0.15);
+}
+
 }  // namespace
 }  // namespace sceam

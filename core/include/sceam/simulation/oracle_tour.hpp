@@ -19,12 +19,18 @@ struct OracleTourOptions {
   PathPlanningOptions paths;
   GoalOrderOptions order;
   double raster_resolution_m = 0.05;
+  // The start counts as a goal the robot stood at (RunMetrics' rooms do the same), so a
+  // viewpoint within a goal's arrival radius of it is visited before the tour begins:
+  // otherwise a plan whose one viewpoint is the start has a tour of centimetres and its
+  // oracle ratio is in the hundreds.
+  double visited_at_start_m = 1.0;
 };
 
 struct OracleTour {
   double length_m = 0.0;
   std::vector<Point2> order;  // the reachable viewpoints in visiting order
   int unreachable = 0;        // viewpoints with no path from the start
+  int visited_at_start = 0;   // viewpoints closer to the start than visited_at_start_m
 };
 
 // None when the start itself is not on traversable space.
