@@ -8,6 +8,7 @@
 
 #include <ctime>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <random>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include "sceam/frontier/wavefront_frontier_detector.hpp"
 #include "sceam/grid/grid_raster.hpp"
 #include "sceam/io/floor_plan_json.hpp"
+#include "sceam/io/raster_floor_plan.hpp"
 #include "sceam/planning/grid_search.hpp"
 #include "sceam/polygon/polygon_ops.hpp"
 #include "sceam/tsp/ant_colony.hpp"
@@ -109,6 +111,29 @@ Scene FullyKnown() {
   return scene;
 }
 
+// ipa's office_g (2,850 m², 36 rooms on an L of corridors) fully known and nothing
+// visited, the robot on its first viewpoint: the largest decision the bench's plans ask.
+Scene OfficeFloor() {
+  std::ifstream file(std::string(SCEAM_SHARED_DIR) +
+                         "/data/room_segmentation/ipa_room_segmentation/office_g/office_g.png",
+                     std::ios::binary);
+  const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(file)),
+                                        std::istreambuf_iterator<char>());
+  MapMetadata bare;  // as the simulator reads a bare image: free is grey >= 250
+  bare.resolution_m = 0.05;
+  bare.free_thresh = 5.5 / 255.0;
+  Result<MultiPolygon> parsed = ParseRasterFloorPlan(bytes, bare);
+  if (!parsed) std::abort();
+  Scene scene;
+  scene.polygons = *parsed;
+  scene.grid = RasterizeFloorPlan(scene.polygons, 0.05);
+  const std::vector<Point2> viewpoints =
+      DetectViewpoints(scene.polygons, ViewpointOptions::ForPolygonMap()).viewpoints;
+  if (viewpoints.empty()) std::abort();
+  scene.robot = Pose2{viewpoints.front().x(), viewpoints.front().y(), 0.0};
+  return scene;
+}
+
 const Scene& HalfScene() {
   static const Scene scene = HalfExplored();
   return scene;
@@ -167,6 +192,11 @@ void BM_SceamWholeHouseMethodViewpoints(benchmark::State& state) {
   Decision(state, StrategyPreset::kSceam, scene, options);
 }
 
+void BM_SceamOfficeFloor(benchmark::State& state) {
+  static const Scene scene = OfficeFloor();
+  Decision(state, StrategyPreset::kSceam, scene, StrategyOptions{});
+}
+
 void BM_TraversabilityGrid(benchmark::State& state) {
   for (auto _ : state) {
     TraversabilityGrid grid(HalfScene().grid, PathPlanningOptions{});
@@ -223,6 +253,7 @@ BENCHMARK(BM_SceamHalfHouse)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IsceamHalfHouse)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NearestFrontierHalfHouse)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SceamWholeHouseMethodViewpoints)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SceamOfficeFloor)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TraversabilityGrid)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DijkstraFlood)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrontierDetection)->Unit(benchmark::kMillisecond);
