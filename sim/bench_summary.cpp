@@ -19,13 +19,19 @@ std::string Format(double value, int decimals) {
   return text;
 }
 
-std::vector<const ExperimentResult*> RunsOf(const std::vector<ExperimentResult>& results,
-                                            StrategyPreset strategy) {
+template <typename Keep>
+std::vector<const ExperimentResult*> RunsWhere(const std::vector<ExperimentResult>& results,
+                                               Keep&& keep) {
   std::vector<const ExperimentResult*> runs;
   for (const ExperimentResult& result : results) {
-    if (result.strategy == strategy) runs.push_back(&result);
+    if (keep(result)) runs.push_back(&result);
   }
   return runs;
+}
+
+std::vector<const ExperimentResult*> RunsOf(const std::vector<ExperimentResult>& results,
+                                            StrategyPreset strategy) {
+  return RunsWhere(results, [&](const ExperimentResult& r) { return r.strategy == strategy; });
 }
 
 double DecisionMeanMs(const ExperimentResult& result) {
@@ -155,16 +161,13 @@ std::string BenchByPlanMarkdown(const std::vector<ExperimentResult>& results,
   const MetricColumn explorable{
       "", "", 1, [](const ExperimentResult& r) { return Percent(r.metrics.explorable_fraction); }};
   for (const std::string& plan : plans) {
-    std::vector<const ExperimentResult*> of_plan;
-    for (const ExperimentResult& result : results) {
-      if (result.plan == plan) of_plan.push_back(&result);
-    }
+    const std::vector<const ExperimentResult*> of_plan =
+        RunsWhere(results, [&](const ExperimentResult& r) { return r.plan == plan; });
     table << "| " << plan << " | " << Format(Summarise(of_plan, explorable).mean, 1) << " |";
     for (StrategyPreset strategy : strategies) {
-      std::vector<const ExperimentResult*> runs;
-      for (const ExperimentResult* result : of_plan) {
-        if (result->strategy == strategy) runs.push_back(result);
-      }
+      const std::vector<const ExperimentResult*> runs = RunsWhere(
+          results,
+          [&](const ExperimentResult& r) { return r.plan == plan && r.strategy == strategy; });
       std::string cell;
       for (const MetricColumn& column : shown) {
         const MetricStatistics statistics = Summarise(runs, column);
