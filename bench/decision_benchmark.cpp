@@ -112,7 +112,7 @@ Scene FullyKnown() {
 }
 
 // ipa's office_g (2,850 m², 36 rooms on an L of corridors) fully known and nothing
-// visited, the robot on its first viewpoint: the largest decision the bench's plans ask.
+// visited, the robot on its first viewpoint: the largest decision that floor can ask.
 Scene OfficeFloor() {
   std::ifstream file(std::string(SCEAM_SHARED_DIR) +
                          "/data/room_segmentation/ipa_room_segmentation/office_g/office_g.png",

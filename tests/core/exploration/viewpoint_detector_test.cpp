@@ -164,8 +164,6 @@ TEST(ViewpointDetectorTest, VarianceIsComputedOnlyWhenAsked) {
   EXPECT_GE(result.mesh.variance.minCoeff(), 0.0f);
 }
 
-// Parity with the reference: same plan, same training points, method preset.
-
 TEST(ViewpointDetectorTest, ZeroResidualsSkipTheFitAndGiveTheFittedMean) {
   // The defaults train on the exact depth over the exact depth as prior mean: asking for
   // the variance forces the fit, which must not move the mean by a bit.
@@ -185,6 +183,8 @@ TEST(ViewpointDetectorTest, ZeroResidualsSkipTheFitAndGiveTheFittedMean) {
   ASSERT_EQ(residual.mesh.mean.size(), unfitted.mesh.mean.size());
   EXPECT_GT((residual.mesh.mean - unfitted.mesh.mean).abs().maxCoeff(), 1e-4f);
 }
+
+// Parity with the reference: same plan, same training points, method preset.
 class ReferenceParityTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ReferenceParityTest, SameViewpointsWithinOneMeshCell) {
