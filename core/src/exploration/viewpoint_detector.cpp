@@ -108,7 +108,7 @@ ViewpointResult DetectViewpoints(const MultiPolygon& plan, const ViewpointOption
   }
   // With the exact depth as both the targets and the prior mean (the defaults) every
   // residual is zero, the posterior mean is the prior, and the Cholesky factor (n^3 / 3,
-  // 272 ms at 2,500 points on an office floor) would serve only the variance.
+  // 159 ms at 2,500 points on an office floor) would serve only the variance.
   const bool fit_needed = options.mesh.compute_variance || (targets.array() != 0.0).any();
   GaussianProcess process(options.gp);
   const bool fitted = fit_needed && process.Fit(result.training.points, targets);

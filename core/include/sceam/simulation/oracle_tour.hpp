@@ -21,8 +21,8 @@ struct OracleTourOptions {
   double raster_resolution_m = 0.05;
   // The start counts as a goal the robot stood at (RunMetrics' rooms do the same), so a
   // viewpoint within a goal's arrival radius of it is visited before the tour begins:
-  // otherwise a plan whose one viewpoint is the start has a tour of centimetres and its
-  // oracle ratio is in the hundreds.
+  // otherwise a plan whose one viewpoint is the start has a tour of centimetres and an
+  // oracle ratio over a hundred (RRCE home 2: 110).
   double visited_at_start_m = 1.0;
 };
 
