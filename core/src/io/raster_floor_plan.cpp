@@ -162,10 +162,21 @@ std::vector<std::vector<std::uint32_t>> TraceBoundary(const std::vector<std::uin
   return rings;
 }
 
-Point2 CornerPosition(std::uint32_t corner, int width, int height, const MapMetadata& map) {
+// A corner of the (width + 1) x (height + 1) pixel-edge lattice in lattice units, y up:
+// rows run down the image and y up the map.
+struct LatticeCorner {
+  std::int64_t x = 0;
+  std::int64_t y = 0;
+};
+
+LatticeCorner ToLattice(std::uint32_t corner, int width, int height) {
   const std::uint32_t stride = static_cast<std::uint32_t>(width) + 1;
-  Point2 local((corner % stride) * map.resolution_m,
-               (height - static_cast<int>(corner / stride)) * map.resolution_m);
+  return {corner % stride, height - static_cast<std::int64_t>(corner / stride)};
+}
+
+Point2 CornerPosition(const LatticeCorner& corner, const MapMetadata& map) {
+  Point2 local(static_cast<double>(corner.x) * map.resolution_m,
+               static_cast<double>(corner.y) * map.resolution_m);
   // Exact coordinates for the usual yaw of 0: no rotation round-off.
   if (map.origin_yaw_rad != 0.0) local = Eigen::Rotation2Dd(map.origin_yaw_rad) * local;
   return Point2(map.origin_x_m, map.origin_y_m) + local;
@@ -221,7 +232,6 @@ Result<MultiPolygon> TraceFreeSpace(const GreyImage& image, const MapMetadata& m
   // (see TraceBoundary); the islands go to it as holes.
   MultiPolygon traced;
   std::vector<Ring> holes;
-  const std::int64_t stride = static_cast<std::int64_t>(image.width) + 1;
   for (const std::vector<std::uint32_t>& corner_ring : corner_rings) {
     Ring ring;
     ring.reserve(corner_ring.size());
@@ -229,14 +239,12 @@ Result<MultiPolygon> TraceFreeSpace(const GreyImage& image, const MapMetadata& m
     // than its distance from the origin loses its sign to rounding (a fuzzed 0.5 nm
     // resolution made every ring a hole, and no outer ring was left).
     std::int64_t twice_area = 0;
-    for (std::size_t i = 0; i < corner_ring.size(); ++i) {
-      const std::uint32_t corner = corner_ring[i];
-      const std::uint32_t next = corner_ring[(i + 1) % corner_ring.size()];
-      // Rows run down the image and y up the map: y = height - row.
-      const std::int64_t x0 = corner % stride, y0 = image.height - corner / stride;
-      const std::int64_t x1 = next % stride, y1 = image.height - next / stride;
-      twice_area += x0 * y1 - x1 * y0;
-      ring.push_back(CornerPosition(corner, image.width, image.height, map));
+    LatticeCorner previous = ToLattice(corner_ring.back(), image.width, image.height);
+    for (std::uint32_t index : corner_ring) {
+      const LatticeCorner corner = ToLattice(index, image.width, image.height);
+      twice_area += previous.x * corner.y - corner.x * previous.y;
+      previous = corner;
+      ring.push_back(CornerPosition(corner, map));
     }
     if (twice_area > 0) {
       traced.push_back(Polygon{std::move(ring), {}});
