@@ -18,17 +18,6 @@ nlohmann::json RingCoordinates(const Ring& ring) {
   return points;
 }
 
-// A binary PGM of a grid whose row 0 is at the bottom, first row on top as map_server
-// reads it; pixel(x, y) gives each cell's grey.
-template <class Pixel>
-std::string TopDownPgm(int width, int height, Pixel pixel) {
-  std::string pgm = "P5\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
-  for (int y = height - 1; y >= 0; --y) {
-    for (int x = 0; x < width; ++x) pgm.push_back(static_cast<char>(pixel(x, y)));
-  }
-  return pgm;
-}
-
 }  // namespace
 
 Result<Valid> WriteTextFile(const std::string& path, const std::string& text) {
@@ -52,36 +41,20 @@ std::string TrajectoryCsv(const RunRecord& record) {
   return csv.str();
 }
 
-std::string PlanningGridPgm(const PlanningGrid& grid) {
-  // map_saver's trinary convention: 0 occupied, 254 free, 205 unknown.
-  const CellThresholds thresholds;
-  return TopDownPgm(grid.width, grid.height, [&](int x, int y) {
-    const std::int8_t value = grid.values[grid.Index({x, y})];
-    return CellThresholds::IsUnknown(value) ? 205
-           : thresholds.IsOccupied(value)   ? 0
-           : value < 20                     ? 254
-                                            : 205;
-  });
-}
-
-std::string MapServerYaml(const std::string& image_file, double resolution_m,
-                          const Point2& origin) {
-  std::ostringstream yaml;
-  yaml << "image: " << image_file << "\nresolution: " << resolution_m << "\norigin: [" << origin.x()
-       << ", " << origin.y() << ", 0.0]\nnegate: 0\n"
-       << "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
-  return yaml.str();
-}
-
-std::string PlanningGridYaml(const PlanningGrid& grid, const std::string& image_file) {
-  return MapServerYaml(image_file, grid.resolution_m, grid.origin);
-}
-
-std::string TraversabilityPgm(const TraversabilityGrid& grid) {
-  return TopDownPgm(grid.width(), grid.height(), [&](int x, int y) {
-    const GridCoord cell{x, y};
-    return grid.IsTraversable(cell) ? 254 : grid.IsOccupied(cell) ? 0 : 205;
-  });
+MapServerFiles TraversabilityMapServer(const TraversabilityGrid& grid,
+                                       std::string_view image_file_name) {
+  MapServerImage image{.width = grid.width(),
+                       .height = grid.height(),
+                       .resolution_m = grid.resolution(),
+                       .origin = grid.origin()};
+  image.greys.reserve(static_cast<std::size_t>(grid.width()) * grid.height());
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      const GridCoord cell{x, y};
+      image.greys.push_back(grid.IsTraversable(cell) ? 254 : grid.IsOccupied(cell) ? 0 : 205);
+    }
+  }
+  return ToMapServer(image, image_file_name);
 }
 
 std::string PolygonsGeoJson(const MultiPolygon& polygons) {
@@ -100,15 +73,16 @@ Result<Valid> WriteRunOutputs(const std::string& directory, const ExperimentPlan
   std::filesystem::create_directories(directory, error);
   if (error) return InputError{directory, "cannot be created: " + error.message()};
   const std::filesystem::path root(directory);
-  const TraversabilityGrid traversable(result.final_map, planning);
+  const MapServerFiles map = ToMapServer(result.final_map, "map.pgm");
+  const MapServerFiles traversable =
+      TraversabilityMapServer(TraversabilityGrid(result.final_map, planning), "traversable.pgm");
   const std::pair<std::string, std::string> files[] = {
       {"metrics.json", ExperimentToJson(plan, result).dump(2) + "\n"},
       {"trajectory.csv", TrajectoryCsv(result.record)},
-      {"map.pgm", PlanningGridPgm(result.final_map)},
-      {"map.yaml", PlanningGridYaml(result.final_map, "map.pgm")},
-      {"traversable.pgm", TraversabilityPgm(traversable)},
-      {"traversable.yaml",
-       MapServerYaml("traversable.pgm", traversable.resolution(), traversable.origin())},
+      {"map.pgm", map.pgm},
+      {"map.yaml", map.yaml},
+      {"traversable.pgm", traversable.pgm},
+      {"traversable.yaml", traversable.yaml},
       {"polygons.geojson", PolygonsGeoJson(result.final_polygons)},
   };
   for (const auto& [name, text] : files) {

@@ -9,9 +9,11 @@
 // ExperimentResult.
 
 #include <string>
+#include <string_view>
 
 #include "experiment.hpp"
 #include "sceam/common/result.hpp"
+#include "sceam/grid/map_server_export.hpp"
 #include "sceam/planning/path_planning_options.hpp"
 #include "sceam/planning/traversability_grid.hpp"
 
@@ -24,10 +26,8 @@ Result<Valid> WriteRunOutputs(const std::string& directory, const ExperimentPlan
 
 // The text of each file, for tests and for writers elsewhere.
 std::string TrajectoryCsv(const RunRecord& record);
-std::string PlanningGridPgm(const PlanningGrid& grid);
-std::string PlanningGridYaml(const PlanningGrid& grid, const std::string& image_file);
-std::string MapServerYaml(const std::string& image_file, double resolution_m, const Point2& origin);
-std::string TraversabilityPgm(const TraversabilityGrid& grid);
+MapServerFiles TraversabilityMapServer(const TraversabilityGrid& grid,
+                                       std::string_view image_file_name);
 std::string PolygonsGeoJson(const MultiPolygon& polygons);
 
 // Writes text to path; an InputError naming the path when it cannot.

@@ -50,7 +50,8 @@ assert len(rows) == m["counts"]["scans"] and "est_x" in rows[0]
 assert open(t + "/run/map.pgm", "rb").read(2) == b"P5"
 assert "image: map.pgm" in open(t + "/run/map.yaml").read()
 header, pixels = open(t + "/run/traversable.pgm", "rb").read().split(b"\n255\n", 1)
-width, height = map(int, header.split()[1:3])
+fields = [line for line in header.split(b"\n") if not line.startswith(b"#")]
+width, height = map(int, b" ".join(fields).split()[1:3])
 assert len(pixels) == width * height and set(pixels) <= {0, 205, 254}, set(pixels)
 lines = dict(l.split(": ", 1) for l in open(t + "/run/traversable.yaml").read().splitlines())
 resolution = float(lines["resolution"])

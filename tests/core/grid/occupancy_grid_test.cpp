@@ -150,6 +150,22 @@ TEST_F(OccupancyGridTest, ExportsRosValuesPgmAndYaml) {
             "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
 }
 
+// The sim writes a run's final map from its snapshot: the same files as the live grid's,
+// the percentages thresholded as map_saver does.
+TEST(MapServerExportTest, ASnapshotExportsByMapSaverThresholds) {
+  PlanningGrid grid = MakePlanningGrid(3, 2, 0.1, {-1.5, 2.25}, kUnknownCell);
+  grid.values = {-1, 0, 19, 20, 64, 65};  // row 0 (the bottom), then row 1
+  const MapServerFiles files = ToMapServer(grid, "map.pgm");
+  const std::string header = "P5\n# CREATOR: sceam 0.100000 m/pix\n3 2\n255\n";
+  ASSERT_EQ(files.pgm.substr(0, header.size()), header);
+  const std::string pixels = files.pgm.substr(header.size());
+  const std::string top_row_first = {'\xCD', '\xCD', '\x00', '\xCD', '\xFE', '\xFE'};
+  EXPECT_EQ(pixels, top_row_first);
+  EXPECT_EQ(files.yaml,
+            "image: map.pgm\nresolution: 0.100000\norigin: [-1.500000, 2.250000, 0.000000]\n"
+            "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n");
+}
+
 TEST_F(OccupancyGridTest, FreeAreaAndFrontiers) {
   OccupancyGridOptions options;
   options.region = BoundingBox{{0.0, 0.0}, {1.0, 1.0}};
