@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../test_data.hpp"
+#include "decision_fixtures.hpp"
 #include "sceam/geometry/polygon_containment.hpp"
 #include "sceam/io/floor_plan_json.hpp"
 
@@ -15,23 +16,6 @@ namespace {
 
 MultiPolygon Rectangle(double x0, double y0, double x1, double y1) {
   return {Polygon{Ring{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, {}}};
-}
-
-// Two 8 x 8 m rooms side by side, the wall between them 0.2 m thick with a 1 m door.
-MultiPolygon TwoRoomsWithDoor() {
-  return {Polygon{Ring{{0, 0},
-                       {8, 0},
-                       {8, 3.5},
-                       {8.2, 3.5},
-                       {8.2, 0},
-                       {16.2, 0},
-                       {16.2, 8},
-                       {8.2, 8},
-                       {8.2, 4.5},
-                       {8, 4.5},
-                       {8, 8},
-                       {0, 8}},
-                  {}}};
 }
 
 std::vector<ViewpointOptions> BothPresets() {
@@ -71,7 +55,7 @@ TEST(ViewpointDetectorTest, ALongRoomsViewpointIsItsMiddle) {
 
 TEST(ViewpointDetectorTest, TwoRoomsJoinedByADoorHaveOneViewpointEach) {
   for (const ViewpointOptions& options : BothPresets()) {
-    const ViewpointResult result = DetectViewpoints(TwoRoomsWithDoor(), options);
+    const ViewpointResult result = DetectViewpoints(testing::TwoRooms(), options);
     ASSERT_EQ(result.viewpoints.size(), 2u);
     const bool first_left = result.viewpoints[0].x() < 8.0;
     const bool second_left = result.viewpoints[1].x() < 8.0;
@@ -132,12 +116,12 @@ TEST(ViewpointDetectorTest, NoViewpointOnAPillar) {
 TEST(ViewpointDetectorTest, SameSeedSameViewpoints) {
   ViewpointOptions options = ViewpointOptions::Defaults();
   options.sampling.seed = 42;
-  const ViewpointResult first = DetectViewpoints(TwoRoomsWithDoor(), options);
-  const ViewpointResult second = DetectViewpoints(TwoRoomsWithDoor(), options);
+  const ViewpointResult first = DetectViewpoints(testing::TwoRooms(), options);
+  const ViewpointResult second = DetectViewpoints(testing::TwoRooms(), options);
   EXPECT_EQ(first.viewpoints, second.viewpoints);
   EXPECT_EQ(first.training.points, second.training.points);
   options.sampling.seed = 43;
-  EXPECT_NE(DetectViewpoints(TwoRoomsWithDoor(), options).training.points, first.training.points);
+  EXPECT_NE(DetectViewpoints(testing::TwoRooms(), options).training.points, first.training.points);
 }
 
 TEST(ViewpointDetectorTest, PlanNarrowerThanTheBufferHasNoViewpoints) {
@@ -168,9 +152,9 @@ TEST(ViewpointDetectorTest, ZeroResidualsSkipTheFitAndGiveTheFittedMean) {
   // The defaults train on the exact depth over the exact depth as prior mean: asking for
   // the variance forces the fit, which must not move the mean by a bit.
   ViewpointOptions options = ViewpointOptions::Defaults();
-  const ViewpointResult unfitted = DetectViewpoints(TwoRoomsWithDoor(), options);
+  const ViewpointResult unfitted = DetectViewpoints(testing::TwoRooms(), options);
   options.mesh.compute_variance = true;
-  const ViewpointResult fitted = DetectViewpoints(TwoRoomsWithDoor(), options);
+  const ViewpointResult fitted = DetectViewpoints(testing::TwoRooms(), options);
   ASSERT_EQ(unfitted.mesh.mean.size(), fitted.mesh.mean.size());
   EXPECT_TRUE((unfitted.mesh.mean == fitted.mesh.mean).all());
   EXPECT_EQ(unfitted.viewpoints, fitted.viewpoints);
@@ -179,7 +163,7 @@ TEST(ViewpointDetectorTest, ZeroResidualsSkipTheFitAndGiveTheFittedMean) {
   // and its residuals move the mean.
   options.mesh.compute_variance = false;
   options.depth.method = DepthMethod::kKdTree;
-  const ViewpointResult residual = DetectViewpoints(TwoRoomsWithDoor(), options);
+  const ViewpointResult residual = DetectViewpoints(testing::TwoRooms(), options);
   ASSERT_EQ(residual.mesh.mean.size(), unfitted.mesh.mean.size());
   EXPECT_GT((residual.mesh.mean - unfitted.mesh.mean).abs().maxCoeff(), 1e-4f);
 }
