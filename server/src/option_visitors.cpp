@@ -40,28 +40,24 @@ void OptionsDecoder::Number(std::string_view key, double& value, NumberRange ran
   value = number;
 }
 
-void OptionsDecoder::Integer(std::string_view key, int& value, IntRange range) {
+std::optional<std::int64_t> OptionsDecoder::IntegerIn(std::string_view key, IntRange range) {
   const auto field = Visit(key);
-  if (!field) return;
+  if (!field) return std::nullopt;
   const std::int64_t number = field->Integer();
   if (number < range.min || number > range.max) {
     throw ApiError::Unprocessable(field->path(), std::to_string(number) + " is outside [" +
                                                      std::to_string(range.min) + ", " +
                                                      std::to_string(range.max) + "]");
   }
-  value = static_cast<int>(number);
+  return number;
+}
+
+void OptionsDecoder::Integer(std::string_view key, int& value, IntRange range) {
+  if (const auto number = IntegerIn(key, range)) value = static_cast<int>(*number);
 }
 
 void OptionsDecoder::Count(std::string_view key, std::size_t& value, IntRange range) {
-  const auto field = Visit(key);
-  if (!field) return;
-  const std::int64_t number = field->Integer();
-  if (number < range.min || number > range.max) {
-    throw ApiError::Unprocessable(field->path(), std::to_string(number) + " is outside [" +
-                                                     std::to_string(range.min) + ", " +
-                                                     std::to_string(range.max) + "]");
-  }
-  value = static_cast<std::size_t>(number);
+  if (const auto number = IntegerIn(key, range)) value = static_cast<std::size_t>(*number);
 }
 
 void OptionsDecoder::Limit(std::string_view key, double& value, NumberRange range) {

@@ -106,6 +106,8 @@ class OptionsDecoder {
 
  private:
   std::optional<JsonReader> Visit(std::string_view key, bool allow_null = false);
+  // The key's integer, refused outside the range; none when the key is absent.
+  std::optional<std::int64_t> IntegerIn(std::string_view key, IntRange range);
 
   JsonReader object_;
   std::vector<std::string> visited_;
