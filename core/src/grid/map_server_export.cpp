@@ -65,13 +65,14 @@ MapServerFiles ToMapServer(const PlanningGrid& grid, std::string_view image_file
                        .height = grid.height,
                        .resolution_m = grid.resolution_m,
                        .origin = grid.origin};
+  const CellThresholds thresholds{.occupied = image.occupied_thresh};
   image.greys.reserve(grid.values.size());
   for (const std::int8_t value : grid.values) {
-    const bool unknown = CellThresholds::IsUnknown(value);
-    image.greys.push_back(unknown                                  ? kUnknownGrey
-                          : value >= image.occupied_thresh * 100.0 ? kOccupiedGrey
-                          : value < image.free_thresh * 100.0      ? kFreeGrey
-                                                                   : kUnknownGrey);
+    // Open but above free_thresh is not free to map_server: unknown grey.
+    image.greys.push_back(thresholds.IsOccupied(value) ? kOccupiedGrey
+                          : thresholds.IsOpen(value) && value < image.free_thresh * 100.0
+                              ? kFreeGrey
+                              : kUnknownGrey);
   }
   return ToMapServer(image, image_file_name);
 }
