@@ -402,7 +402,17 @@ components:
             min_log_odds: {type: number, minimum: -50, maximum: 0}
             max_log_odds: {type: number, minimum: 0, maximum: 50}
             hit_depth_m: {type: number, minimum: 0, maximum: 1}
-            no_return_clears: {type: boolean}
+            no_return_clears:
+              type: boolean
+              description: A no-return beam clears up to range_max.
+            no_return_clear_m:
+              type: number
+              minimum: 0
+              maximum: 100
+              description: >-
+                Otherwise a no-return beam whose both neighbours returned nothing clears
+                this far (a fan through a door into a hall deeper than the range); a lone
+                dropout clears nothing. 0 (the default) turns it off.
             max_cells:
               type: integer
               minimum: 1

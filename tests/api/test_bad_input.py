@@ -143,6 +143,8 @@ for name, config, field in [
          "mapping.grid.free_threshold"),
         ("region_inverted", {"mapping": {"grid": {"region": {"min": [1, 1], "max": [0, 5]}}}},
          "mapping.grid.region.max"),
+        ("no_return_clear_negative", {"mapping": {"grid": {"no_return_clear_m": -1}}},
+         "mapping.grid.no_return_clear_m"),
         ("max_cells_above_daemon", {"mapping": {"grid": {"max_cells": 99999999}}},
          "mapping.grid.max_cells"),
         ("sensor_offset_far", {"mapping": {"sensor_offset": {"x": 50}}}, "mapping.sensor_offset.x"),

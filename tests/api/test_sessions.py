@@ -51,7 +51,7 @@ class SessionApiTest(DaemonTestCase):
         config = {"viewpoints": {"gp": {"length_scale_m": 1.5, "kernel": "rbf"},
                                  "mesh": {"compute_variance": True}},
                   "mapping": {"sensor_offset": {"x": 0.2, "y": 0.0, "theta": 0.1},
-                              "grid": {"resolution_m": 0.1,
+                              "grid": {"resolution_m": 0.1, "no_return_clear_m": 5.0,
                                        "region": {"min": [-5, -5], "max": [5, 5]}},
                               "polygon": {"max_range_m": 8.0}}}
         sid = self.client.create_session(config, name="round trip")
@@ -61,7 +61,9 @@ class SessionApiTest(DaemonTestCase):
         self.assertEqual(echoed["config"]["viewpoints"]["gp"]["kernel"], "rbf")
         self.assertEqual(echoed["config"]["mapping"]["grid"]["region"],
                          {"min": [-5, -5], "max": [5, 5]})
+        self.assertEqual(echoed["config"]["mapping"]["grid"]["no_return_clear_m"], 5.0)
         defaults = self.client.post("/v1/sessions").json()
+        self.assertEqual(defaults["config"]["mapping"]["grid"]["no_return_clear_m"], 0.0)  # off
         self.assertIsNone(defaults["config"]["mapping"]["polygon"]["max_range_m"])  # no limit
         self.client.delete(f"/v1/sessions/{defaults['id']}")
         # The complete config is itself a valid request, and means the same.

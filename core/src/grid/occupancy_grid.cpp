@@ -66,6 +66,15 @@ std::optional<double> OccupancyGrid::Probability(const CellIndex& cell) const {
   return ProbabilityFromLogOdds(log_odds);
 }
 
+std::optional<double> OccupancyGrid::NoReturnRange(const LaserScan& scan, std::size_t i) const {
+  if (options_.no_return_clears) return scan.range_max_m;
+  if (options_.no_return_clear_m <= 0.0 || i == 0 || i + 1 >= scan.ranges.size()) {
+    return std::nullopt;
+  }
+  if (scan.IsReturn(scan.ranges[i - 1]) || scan.IsReturn(scan.ranges[i + 1])) return std::nullopt;
+  return std::min(options_.no_return_clear_m, scan.range_max_m);
+}
+
 std::optional<OccupancyGrid::CellBox> OccupancyGrid::ScanCells(const LaserScan& scan,
                                                                const Pose2& sensor_pose) const {
   const double res = options_.resolution_m;
@@ -75,8 +84,9 @@ std::optional<OccupancyGrid::CellBox> OccupancyGrid::ScanCells(const LaserScan& 
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
     double range = scan.ranges[i];
     if (!scan.IsReturn(scan.ranges[i])) {
-      if (!options_.no_return_clears) continue;
-      range = scan.range_max_m;
+      const std::optional<double> clears = NoReturnRange(scan, i);
+      if (!clears) continue;
+      range = *clears;
     }
     const double angle = scan.BeamAngle(i);
     const double bx = range * std::cos(angle), by = range * std::sin(angle);
@@ -176,8 +186,10 @@ Result<Valid> OccupancyGrid::Insert(const LaserScan& scan, const Pose2& sensor_p
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
       const bool is_return = scan.IsReturn(scan.ranges[i]);
-      if (pass == 0 ? !is_return : (is_return || !options_.no_return_clears)) continue;
-      const double range = is_return ? scan.ranges[i] + options_.hit_depth_m : scan.range_max_m;
+      if (pass == 0 ? !is_return : is_return) continue;
+      const std::optional<double> clears = is_return ? std::nullopt : NoReturnRange(scan, i);
+      if (!is_return && !clears) continue;
+      const double range = is_return ? scan.ranges[i] + options_.hit_depth_m : *clears;
       const double angle = scan.BeamAngle(i);
       const double bx = range * std::cos(angle), by = range * std::sin(angle);
       endpoints_.emplace_back(sx + c * bx - s * by, sy + s * bx + c * by);

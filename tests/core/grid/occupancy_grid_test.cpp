@@ -116,6 +116,37 @@ TEST_F(OccupancyGridTest, NoReturnsClearOnlyWhenAsked) {
   EXPECT_FLOAT_EQ(clearing.LogOdds({40, 0}), -0.4f);
 }
 
+TEST_F(OccupancyGridTest, AFanOfNoReturnsClearsALoneOneDoesNot) {
+  // Beams 1..3 of five straight-ish beams return nothing: beam 2, with no-return
+  // neighbours on both sides, looks through a door; beams 1 and 3 border a return.
+  LaserScan scan;
+  scan.angle_increment_rad = 0.001;
+  scan.angle_min_rad = -2 * scan.angle_increment_rad;
+  scan.angle_max_rad = 2 * scan.angle_increment_rad;
+  scan.range_max_m = 30.0;
+  scan.ranges = {1.0f, kNoReturn, kNoReturn, kNoReturn, 1.0f};
+  OccupancyGridOptions options;
+  options.no_return_clear_m = 2.0;
+  OccupancyGrid grid(options);
+  ASSERT_TRUE(grid.Insert(scan, {0.025, 0.025, 0.0}));
+  EXPECT_FLOAT_EQ(grid.LogOdds(grid.CellAt({1.9, 0.025})), -0.4f);
+  EXPECT_TRUE(std::isnan(grid.LogOdds(grid.CellAt({2.2, 0.025}))));  // not the full 30 m
+
+  // The same scan with beam 2 returning: beams 1 and 3 are lone dropouts.
+  scan.ranges[2] = 1.0f;
+  OccupancyGrid lone(options);
+  ASSERT_TRUE(lone.Insert(scan, {0.025, 0.025, 0.0}));
+  EXPECT_TRUE(std::isnan(lone.LogOdds(lone.CellAt({1.5, 0.025}))));
+  EXPECT_GT(lone.LogOdds(lone.CellAt({1.03, 0.025})), 0.0f);  // the returns still hit
+
+  // 0 turns the fan off.
+  scan.ranges[2] = kNoReturn;
+  options.no_return_clear_m = 0.0;
+  OccupancyGrid off(options);
+  ASSERT_TRUE(off.Insert(scan, {0.025, 0.025, 0.0}));
+  EXPECT_TRUE(std::isnan(off.LogOdds(off.CellAt({1.5, 0.025}))));
+}
+
 TEST_F(OccupancyGridTest, ExportsRosValuesPgmAndYaml) {
   OccupancyGridOptions options;
   options.region = BoundingBox{{-0.5, -0.5}, {0.5, 1.0}};  // 20 x 30 cells

@@ -37,6 +37,14 @@ struct OccupancyGridOptions {
   // A no-return beam clears the cells up to range_max (off: glass and open doors at 80 m
   // would wipe real walls).
   bool no_return_clears = false;
+  // Without no_return_clears, a no-return beam whose neighbours on both sides returned
+  // nothing either clears this far (cartographer's missing_data_ray_length): a fan of
+  // them looks through a door into a hall deeper than the range, which otherwise stays
+  // unknown beyond the wedges its side walls return. A lone dropout clears nothing.
+  // Off (0) by default: at 5 m it opened such a hall on ipa office_g (SCEAM seed 3
+  // 90.3 -> 99.9 %), but on ipa office_a nearest frontier's path grew in 5 of 6 seeds
+  // (median 365 -> 1,397 m) and SCEAM's in 1 (435 -> 1,095 m).
+  double no_return_clear_m = 0.0;
   std::size_t max_cells = 16'000'000;  // 200 m x 200 m at 5 cm, 128 MB
   // A fixed extent instead of growth; rays are clipped to it.
   std::optional<BoundingBox> region;
@@ -96,6 +104,8 @@ class OccupancyGrid {
     int min_x, min_y, max_x, max_y;  // inclusive global indices
   };
 
+  // How far no-return beam i clears, or nullopt when it clears nothing.
+  std::optional<double> NoReturnRange(const LaserScan& scan, std::size_t i) const;
   std::optional<CellBox> ScanCells(const LaserScan& scan, const Pose2& sensor_pose) const;
   std::optional<CellBox> GrownBox(const CellBox& needed) const;
   void Resize(const CellBox& box);

@@ -60,6 +60,7 @@ void VisitFields(V& v, OccupancyGridOptions& o) {
   v.Number("max_log_odds", o.max_log_odds, {0.0, 50.0});
   v.Number("hit_depth_m", o.hit_depth_m, {0.0, 1.0});
   v.Boolean("no_return_clears", o.no_return_clears);
+  v.Number("no_return_clear_m", o.no_return_clear_m, {0.0, 100.0});
   v.Count("max_cells", o.max_cells, {1, 16'000'000});
   v.Box("region", o.region, 10'000.0);
   v.Number("occupied_threshold", o.occupied_threshold, {0.0, 1.0});
