@@ -24,6 +24,7 @@ add_library(sceam_sim_experiments STATIC
   plan_files.cpp
   progress_bar.cpp
   run_outputs.cpp
+  session_settings.cpp
   timed_exploration_service.cpp
 )
 target_include_directories(sceam_sim_experiments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

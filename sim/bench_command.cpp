@@ -2,6 +2,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include "bench_charts.hpp"
 #include "bench_runner.hpp"
@@ -96,7 +97,9 @@ void RunBenchCommand(const BenchArguments& arguments) {
   spec.runs = arguments.runs;
   spec.jobs = arguments.jobs;
   spec.first_seed = arguments.seed;
-  spec.settings = SettingsFrom(arguments.sim);
+  Result<ExperimentSettings> settings = SettingsFrom(arguments.sim);
+  if (!settings) Fail(settings.error().ToString());
+  spec.settings = std::move(*settings);
   for (const ExperimentPlan& plan : plans) {
     if (const Result<Valid> start = ValidateStart(plan, spec.settings); !start) {
       Fail(start.error().ToString());

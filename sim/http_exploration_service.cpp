@@ -8,6 +8,7 @@
 #include "sceam/server/plan_codec.hpp"
 #include "sceam/server/scan_codec.hpp"
 #include "sceam/server/session_config.hpp"
+#include "session_settings.hpp"
 
 namespace sceam::sim {
 namespace {
@@ -22,16 +23,7 @@ MatchStatus ParseMatchStatus(const std::string& name) {
 }
 
 nlohmann::json SessionBody(const ExperimentSettings& settings, const std::string& name) {
-  server::SessionConfig config;
-  config.viewpoints = settings.strategy_options.viewpoints;
-  config.mapping = settings.mapper;
-  config.exploration.strategy = settings.strategy;
-  config.exploration.memory = settings.strategy_options.memory;
-  config.exploration.completion = settings.strategy_options.completion;
-  config.exploration.isceam = settings.strategy_options.isceam;
-  config.exploration.frontier = settings.strategy_options.frontier;
-  config.exploration.goals = settings.strategy_options.goals;
-  return {{"name", name}, {"config", server::EncodeSessionConfig(config)}};
+  return {{"name", name}, {"config", server::EncodeSessionConfig(SessionConfigOf(settings))}};
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #include "commands.hpp"
 #include "experiment_inputs.hpp"
@@ -32,7 +33,9 @@ void RunRun(const RunArguments& arguments) {
   if (!strategy) Fail(strategy.error().ToString());
   const Result<ExperimentPlan> plan = LoadExperimentPlan(arguments.plan, arguments.sim.resolution);
   if (!plan) Fail(arguments.plan + ": " + plan.error().ToString());
-  ExperimentSettings settings = SettingsFrom(arguments.sim);
+  Result<ExperimentSettings> configured = SettingsFrom(arguments.sim);
+  if (!configured) Fail(configured.error().ToString());
+  ExperimentSettings settings = std::move(*configured);
   settings.strategy = *strategy;
   settings.seed = arguments.seed;
   if (!arguments.server.empty()) {

@@ -1,5 +1,7 @@
 #include "sim_arguments.hpp"
 
+#include "session_settings.hpp"
+
 namespace sceam::sim {
 
 void AddSimArguments(CLI::App& command, SimArguments& arguments) {
@@ -22,9 +24,13 @@ void AddSimArguments(CLI::App& command, SimArguments& arguments) {
                   "Seconds between plans while driving (0: only on reached or failed)")
       ->check(CLI::NonNegativeNumber);
   command.add_flag("--no-drift", arguments.no_drift, "Perfect odometry");
+  command.add_option("--config", arguments.config_file,
+                     "Session config (JSON, the config of POST /v1/sessions): mapping, viewpoint "
+                     "and strategy options over the simulator's defaults; --strategy still "
+                     "chooses the strategy");
 }
 
-ExperimentSettings SettingsFrom(const SimArguments& arguments) {
+Result<ExperimentSettings> SettingsFrom(const SimArguments& arguments) {
   ExperimentSettings settings;
   settings.run.lidar.beams = arguments.beams;
   settings.run.lidar.rate_hz = arguments.rate_hz;
@@ -37,6 +43,12 @@ ExperimentSettings SettingsFrom(const SimArguments& arguments) {
   if (arguments.no_drift) {
     settings.run.drive.drift.along_fraction = settings.run.drive.drift.across_fraction = 0.0;
     settings.run.drive.drift.heading_per_m_rad = settings.run.drive.drift.turn_fraction = 0.0;
+  }
+  if (!arguments.config_file.empty()) {
+    if (const Result<Valid> applied = ApplySessionConfigFile(arguments.config_file, settings);
+        !applied) {
+      return applied.error();
+    }
   }
   return settings;
 }

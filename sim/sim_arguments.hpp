@@ -1,7 +1,8 @@
 #pragma once
 
 // The simulation flags `run` and `bench` share, in one place: the robot's sensor and
-// limits and the run's caps. Everything else keeps core's defaults.
+// limits, the run's caps, and a session config for the mapping, viewpoint and strategy
+// options. Everything else keeps core's defaults.
 
 #include <CLI/CLI.hpp>
 #include <optional>
@@ -20,11 +21,13 @@ struct SimArguments {
   std::optional<std::vector<double>> start;  // x, y[, theta]
   std::optional<double> resolution;          // metres per pixel of a bare image
   bool no_drift = false;
+  std::string config_file;  // empty: the simulator's defaults
 };
 
 void AddSimArguments(CLI::App& command, SimArguments& arguments);
 
-// The settings of every experiment the arguments describe (strategy and seed unset).
-ExperimentSettings SettingsFrom(const SimArguments& arguments);
+// The settings of every experiment the arguments describe (strategy and seed unset); an
+// InputError when the config file is unreadable or has a bad key.
+Result<ExperimentSettings> SettingsFrom(const SimArguments& arguments);
 
 }  // namespace sceam::sim

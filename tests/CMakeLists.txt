@@ -82,6 +82,7 @@ add_executable(sim_tests
   sim/experiment_test.cpp
   sim/house_json_test.cpp
   sim/plan_files_test.cpp
+  sim/session_settings_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sceam_sim_experiments GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE SCEAM_SHARED_DIR="${SCEAM_SHARED_DIR}")

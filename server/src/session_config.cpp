@@ -1,6 +1,7 @@
 #include "sceam/server/session_config.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "sceam/server/mapping_option_fields.hpp"
 #include "sceam/server/option_visitors.hpp"
@@ -67,7 +68,12 @@ void CheckConsistency(const SessionConfig& config, const std::string& path) {
 }  // namespace
 
 SessionConfig DecodeSessionConfig(const JsonReader* config, std::size_t max_grid_cells) {
-  SessionConfig decoded;
+  return DecodeSessionConfig(config, max_grid_cells, SessionConfig{});
+}
+
+SessionConfig DecodeSessionConfig(const JsonReader* config, std::size_t max_grid_cells,
+                                  SessionConfig defaults) {
+  SessionConfig decoded = std::move(defaults);
   decoded.mapping.grid.max_cells = std::min(decoded.mapping.grid.max_cells, max_grid_cells);
   if (config == nullptr) return decoded;
   DecodeOptions(*config, decoded);

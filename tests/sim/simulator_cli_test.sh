@@ -63,6 +63,19 @@ row = height - 1 - int((m["start"][1] - origin[1]) // resolution)
 assert pixels[row * width + col] == 254, pixels[row * width + col]
 assert 0 in set(pixels) and 205 in set(pixels)
 assert json.load(open(t + "/run/polygons.geojson"))["type"] == "MultiPolygon"'
+echo '{"mapping": {"grid": {"resolution_m": 0.1}}}' >"$tmp/coarse_grid.json"
+check "run with a config" 0 "$bin/sceam-sim" run --plan "$tmp/house.json" --seed 4 \
+  --config "$tmp/coarse_grid.json" --out "$tmp/run_config" "${coarse[@]}"
+expect "the config's grid" '
+lines = dict(l.split(": ", 1) for l in open(t + "/run_config/map.yaml").read().splitlines())
+assert abs(float(lines["resolution"]) - 0.1) < 1e-9, lines'
+echo '{"mapping": {"grid": {"no_return_clear_m": -1}}}' >"$tmp/bad_config.json"
+check "bad config" 2 "$bin/sceam-sim" bench --plans "$tmp/house.json" --runs 1 \
+  --config "$tmp/bad_config.json" --out "$tmp/bench_bad"
+expect "bad config named" '
+err = open(t + "/err").read()
+assert "config.mapping.grid.no_return_clear_m" in err, err
+assert not os.path.exists(t + "/bench_bad")'
 check "bench" 0 "$bin/sceam-sim" bench --plans "$tmp/house.json" --houses 1 --house-rooms 2 \
   --strategies sceam,hybrid50 --runs 2 --jobs 2 --out "$tmp/bench" "${coarse[@]}"
 expect "bench files" '

@@ -38,6 +38,10 @@ struct SessionConfig {
 // 400, values out of range a 422. max_grid_cells is the daemon's cap on
 // mapping.grid.max_cells (a default above it is lowered to it).
 SessionConfig DecodeSessionConfig(const JsonReader* config, std::size_t max_grid_cells);
+// The same, absent keys keeping `defaults` instead of core's (sceam-sim's --config starts
+// from the simulator's own options).
+SessionConfig DecodeSessionConfig(const JsonReader* config, std::size_t max_grid_cells,
+                                  SessionConfig defaults);
 nlohmann::json EncodeSessionConfig(const SessionConfig& config);
 // The journal's stored form (complete; no cap applies).
 SessionConfig DecodeStoredConfig(const nlohmann::json& config);
