@@ -82,14 +82,11 @@ std::optional<OccupancyGrid::CellBox> OccupancyGrid::ScanCells(const LaserScan& 
   double min_y = sensor_pose.y, max_y = sensor_pose.y;
   const double c = std::cos(sensor_pose.theta), s = std::sin(sensor_pose.theta);
   for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    double range = scan.ranges[i];
-    if (!scan.IsReturn(scan.ranges[i])) {
-      const std::optional<double> clears = NoReturnRange(scan, i);
-      if (!clears) continue;
-      range = *clears;
-    }
+    const std::optional<double> range =
+        scan.IsReturn(scan.ranges[i]) ? scan.ranges[i] : NoReturnRange(scan, i);
+    if (!range) continue;
     const double angle = scan.BeamAngle(i);
-    const double bx = range * std::cos(angle), by = range * std::sin(angle);
+    const double bx = *range * std::cos(angle), by = *range * std::sin(angle);
     const double x = sensor_pose.x + c * bx - s * by, y = sensor_pose.y + s * bx + c * by;
     min_x = std::min(min_x, x), max_x = std::max(max_x, x);
     min_y = std::min(min_y, y), max_y = std::max(max_y, y);
@@ -186,12 +183,12 @@ Result<Valid> OccupancyGrid::Insert(const LaserScan& scan, const Pose2& sensor_p
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
       const bool is_return = scan.IsReturn(scan.ranges[i]);
-      if (pass == 0 ? !is_return : is_return) continue;
-      const std::optional<double> clears = is_return ? std::nullopt : NoReturnRange(scan, i);
-      if (!is_return && !clears) continue;
-      const double range = is_return ? scan.ranges[i] + options_.hit_depth_m : *clears;
+      if (is_return != (pass == 0)) continue;
+      const std::optional<double> range =
+          is_return ? scan.ranges[i] + options_.hit_depth_m : NoReturnRange(scan, i);
+      if (!range) continue;
       const double angle = scan.BeamAngle(i);
-      const double bx = range * std::cos(angle), by = range * std::sin(angle);
+      const double bx = *range * std::cos(angle), by = *range * std::sin(angle);
       endpoints_.emplace_back(sx + c * bx - s * by, sy + s * bx + c * by);
     }
     if (pass == 0) hits = endpoints_.size();
