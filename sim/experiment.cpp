@@ -6,6 +6,7 @@
 
 #include "sceam/exploration/viewpoint_detector.hpp"
 #include "sceam/simulation/in_process_exploration_service.hpp"
+#include "session_settings.hpp"
 
 namespace sceam::sim {
 
@@ -68,6 +69,7 @@ ExperimentResult RunExperiment(const ExperimentPlan& plan, const ExperimentSetti
   result.plan = plan.name;
   result.strategy = settings.strategy;
   result.seed = settings.seed;
+  result.config = SessionConfigOf(seeded);
   result.record = run.Run();
   Result<PlanningGrid> map = service->Occupancy();
   Result<MultiPolygon> polygons = service->Polygons();

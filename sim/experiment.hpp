@@ -15,6 +15,7 @@
 #include "sceam/common/result.hpp"
 #include "sceam/exploration/strategy_factory.hpp"
 #include "sceam/mapping/mapper.hpp"
+#include "sceam/server/session_config.hpp"
 #include "sceam/simulation/exploration_run.hpp"
 #include "sceam/simulation/run_metrics.hpp"
 #include "sceam/simulation/world.hpp"
@@ -69,6 +70,8 @@ struct ExperimentResult {
   std::string plan;
   StrategyPreset strategy = StrategyPreset::kSceam;
   std::uint64_t seed = 0;
+  // The options the run used, as a session config: `--config` with it repeats the run.
+  server::SessionConfig config;
   RunRecord record;
   RunMetrics metrics;
   ServiceTimings timings;  // wall clock: never compared between runs

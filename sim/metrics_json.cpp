@@ -105,6 +105,7 @@ nlohmann::json ExperimentToJson(const ExperimentPlan& plan, const ExperimentResu
   return {{"plan", result.plan},
           {"strategy", ToString(result.strategy)},
           {"seed", result.seed},
+          {"config", server::EncodeSessionConfig(result.config)},
           {"start", {start.x, start.y, start.theta}},
           {"metrics", MetricsToJson(result.metrics)},
           {"counts",

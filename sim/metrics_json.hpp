@@ -11,7 +11,7 @@ namespace sceam::sim {
 
 nlohmann::json MetricsToJson(const RunMetrics& metrics);
 nlohmann::json WallClockToJson(const ExperimentResult& result);
-// The whole file: plan, strategy, seed, metrics, goals, truth and wall_clock.
+// The whole file: plan, strategy, seed, config, metrics, goals, truth and wall_clock.
 nlohmann::json ExperimentToJson(const ExperimentPlan& plan, const ExperimentResult& result);
 
 }  // namespace sceam::sim

@@ -66,9 +66,20 @@ assert json.load(open(t + "/run/polygons.geojson"))["type"] == "MultiPolygon"'
 echo '{"mapping": {"grid": {"resolution_m": 0.1}}}' >"$tmp/coarse_grid.json"
 check "run with a config" 0 "$bin/sceam-sim" run --plan "$tmp/house.json" --seed 4 \
   --config "$tmp/coarse_grid.json" --out "$tmp/run_config" "${coarse[@]}"
-expect "the config's grid" '
+expect "the config's grid, and metrics.json records the config" '
 lines = dict(l.split(": ", 1) for l in open(t + "/run_config/map.yaml").read().splitlines())
-assert abs(float(lines["resolution"]) - 0.1) < 1e-9, lines'
+assert abs(float(lines["resolution"]) - 0.1) < 1e-9, lines
+config = json.load(open(t + "/run_config/metrics.json"))["config"]
+assert config["mapping"]["grid"]["resolution_m"] == 0.1, config["mapping"]["grid"]
+assert config["mapping"]["grid"]["no_return_clear_m"] == 0, config["mapping"]["grid"]
+json.dump(config, open(t + "/recorded_config.json", "w"))'
+# The recorded config is the whole of a run's session options: it repeats the run.
+check "run again from the recorded config" 0 "$bin/sceam-sim" run --plan "$tmp/house.json" \
+  --seed 4 --config "$tmp/recorded_config.json" --out "$tmp/run_recorded" "${coarse[@]}"
+expect "the same run" '
+first, again = (json.load(open(t + d + "/metrics.json")) for d in ["/run_config", "/run_recorded"])
+for run in (first, again): run.pop("wall_clock")
+assert first == again, [k for k in first if first[k] != again[k]]'
 echo '{"mapping": {"grid": {"no_return_clear_m": -1}}}' >"$tmp/bad_config.json"
 check "bad config" 2 "$bin/sceam-sim" bench --plans "$tmp/house.json" --runs 1 \
   --config "$tmp/bad_config.json" --out "$tmp/bench_bad"
