@@ -271,6 +271,15 @@ components:
           description: >-
             Where on a frontier to go. A middle that cannot be reached (a doorway seen
             edge-on) falls back to the frontier's cell closest to the robot.
+        reopened_radius_m:
+          type: number
+          minimum: 0
+          maximum: 100
+          description: >-
+            A frontier goal that closed with unknown space still beside it (its cells
+            turned occupied: a wall's face that grazing beams wore open and a head-on
+            beam shut) keeps frontiers this near it out of every later plan, since it
+            opens again as the robot drives off. 0 turns it off.
     CellThresholds:
       type: object
       additionalProperties: false

@@ -258,17 +258,24 @@ nlohmann::json EncodeStrategyState(const StrategyState& state) {
   for (const IssuedGoal& goal : state.issued_goals) {
     issued.push_back({{"id", goal.id}, {"position", EncodePoint(goal.position)}});
   }
-  return {{"search_radius_m",
-           state.search_radius_m ? nlohmann::json(*state.search_radius_m) : nlohmann::json()},
-          {"failed_goals", EncodePoints(state.failed_goals)},
-          {"reached_goals", EncodePoints(state.reached_goals)},
-          {"issued_goals", std::move(issued)},
-          {"next_goal_id", state.next_goal_id}};
+  nlohmann::json json = {
+      {"search_radius_m",
+       state.search_radius_m ? nlohmann::json(*state.search_radius_m) : nlohmann::json()},
+      {"failed_goals", EncodePoints(state.failed_goals)},
+      {"reached_goals", EncodePoints(state.reached_goals)},
+      {"issued_goals", std::move(issued)},
+      {"next_goal_id", state.next_goal_id}};
+  // Only when set: a journal written before they existed replays to the same state.
+  if (!state.frontier_goals.empty()) json["frontier_goals"] = EncodePoints(state.frontier_goals);
+  if (!state.closed_frontiers.empty()) {
+    json["closed_frontiers"] = EncodePoints(state.closed_frontiers);
+  }
+  return json;
 }
 
 StrategyState DecodeStrategyState(const JsonReader& json) {
-  json.OnlyKeys(
-      {"search_radius_m", "failed_goals", "reached_goals", "issued_goals", "next_goal_id"});
+  json.OnlyKeys({"search_radius_m", "failed_goals", "reached_goals", "issued_goals", "next_goal_id",
+                 "frontier_goals", "closed_frontiers"});
   StrategyState state;
   if (auto radius = json.Optional("search_radius_m")) state.search_radius_m = radius->Number();
   state.failed_goals = DecodePoints(json.Required("failed_goals"));
@@ -280,6 +287,10 @@ StrategyState DecodeStrategyState(const JsonReader& json) {
         {goal.Required("id").Unsigned(), DecodePoint(goal.Required("position"))});
   }
   state.next_goal_id = json.Required("next_goal_id").Unsigned();
+  if (auto goals = json.Optional("frontier_goals")) state.frontier_goals = DecodePoints(*goals);
+  if (auto closed = json.Optional("closed_frontiers")) {
+    state.closed_frontiers = DecodePoints(*closed);
+  }
   return state;
 }
 

@@ -1,11 +1,51 @@
 #include "sceam/exploration/frontier_strategy.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "sceam/exploration/goal_sequencer.hpp"
 #include "sceam/frontier/wavefront_frontier_detector.hpp"
 
 namespace sceam {
+namespace {
+
+bool IsNear(const std::vector<Point2>& points, const Point2& point, double radius_m) {
+  return std::any_of(points.begin(), points.end(), [&](const Point2& other) {
+    return (other - point).squaredNorm() <= radius_m * radius_m;
+  });
+}
+
+bool UnknownBeside(const PlanningGrid& grid, const GridCoord& cell) {
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (CellThresholds::IsUnknown(grid.At({cell.x + dx, cell.y + dy}))) return true;
+    }
+  }
+  return false;
+}
+
+// A frontier goal of the last plan with no frontier cell near it now either was seen
+// through (its unknown cells became known) or closed: its cells turned occupied with the
+// unknown still beside them. The second is a wall's face that grazing beams wore open and
+// a head-on beam shut (OccupancyGridOptions::hit_log_odds against miss_log_odds): it
+// opens again as the robot drives off, and going back shuts it again, for ever.
+void RecordClosedFrontiers(const std::vector<Frontier>& frontiers, const PlanningGrid& grid,
+                           double radius_m, StrategyState& state) {
+  if (radius_m <= 0.0) return;
+  for (const Point2& goal : state.frontier_goals) {
+    const bool still_open = std::any_of(frontiers.begin(), frontiers.end(), [&](const Frontier& f) {
+      return std::any_of(f.cells.begin(), f.cells.end(), [&](const GridCoord& cell) {
+        return (grid.CellCenter(cell) - goal).squaredNorm() <= radius_m * radius_m;
+      });
+    });
+    if (!still_open && UnknownBeside(grid, grid.CellAt(goal)) &&
+        !IsNear(state.closed_frontiers, goal, 0.5 * radius_m)) {
+      state.closed_frontiers.push_back(goal);
+    }
+  }
+}
+
+}  // namespace
 
 FrontierStrategyOptions FrontierStrategyOptions::Hybrid(double alpha) {
   FrontierStrategyOptions options;
@@ -19,8 +59,10 @@ Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyS
   Plan plan;
   WavefrontFrontierDetector detector(frontier_.detection);
   const std::vector<Frontier> frontiers = detector.Detect(view.grid, robot.Translation());
+  RecordClosedFrontiers(frontiers, view.grid, frontier_.reopened_radius_m, state);
   std::vector<GoalCandidate> candidates;
   std::size_t stood_at = 0;
+  std::size_t reopened = 0;
   for (const Frontier& frontier : frontiers) {
     const GridCoord cell =
         frontier_.goal_cell == FrontierGoalCell::kClosest ? frontier.closest : frontier.middle;
@@ -30,6 +72,11 @@ Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyS
     if (state.WasReachedNear(position, goals_.blacklist_radius_m)) {
       plan.dropped.push_back({position, GoalDropReason::kBlacklisted});
       ++stood_at;
+      continue;
+    }
+    if (IsNear(state.closed_frontiers, position, frontier_.reopened_radius_m)) {
+      plan.dropped.push_back({position, GoalDropReason::kBlacklisted});
+      ++reopened;
       continue;
     }
     GoalCandidate candidate{position, 0.0, frontier.size_m};
@@ -49,6 +96,10 @@ Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyS
     if (stood_at > 0) {
       plan.reason += " (" + std::to_string(stood_at) + " more where the robot stood already)";
     }
+    if (reopened > 0) {
+      plan.reason += " (" + std::to_string(reopened) + " more that closed and opened again)";
+    }
+    state.frontier_goals.clear();
     state.AssignIds(plan.goals, goals_.id_match_radius_m);
     return plan;
   }
@@ -56,6 +107,8 @@ Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyS
                               .distance_weight = frontier_.potential_scale,
                               .gain_weight = frontier_.gain_scale};
   SequenceGoals(candidates, ordering, view.grid, robot, goals_, state, plan, on_stage_done);
+  state.frontier_goals.clear();
+  for (const PlannedGoal& goal : plan.goals) state.frontier_goals.push_back(goal.position);
   return plan;
 }
 

@@ -63,6 +63,48 @@ TEST_F(FrontierStrategyTest, AFrontierThatStayedWhereTheRobotStoodIsNotAGoalAgai
             "no frontier reachable from the robot is left (2 more where the robot stood already)");
 }
 
+// Sets every open cell within one cell of the crate to `value`.
+void SetCrateFace(PlanningGrid& grid, std::int8_t value) {
+  for (int y = grid.CellAt({0, 2.95}).y; y <= grid.CellAt({0, 3.6}).y; ++y) {
+    for (int x = grid.CellAt({0.95, 0}).x; x <= grid.CellAt({1.6, 0}).x; ++x) {
+      if (!CellThresholds::IsUnknown(grid.At({x, y}))) grid.values[grid.Index({x, y})] = value;
+    }
+  }
+}
+
+// A wall's face that grazing beams wear open beside the unknown inside the wall, and a
+// head-on beam shuts: the crate's face, here.
+TEST_F(FrontierStrategyTest, AFrontierThatClosedBesideTheUnknownAndOpenedAgainIsNotAGoal) {
+  const Plan first = Decide(FrontierStrategyOptions::NearestFrontier());
+  ASSERT_EQ(first.goals.size(), 2u);
+  ASSERT_TRUE(NearCrate(first.goals[0].position));
+  SetCrateFace(grid_, kOccupiedCell);
+  const Plan closed = Decide(FrontierStrategyOptions::NearestFrontier());
+  ASSERT_EQ(closed.goals.size(), 1u);
+  ASSERT_EQ(state_.closed_frontiers.size(), 1u);
+  EXPECT_TRUE(NearCrate(state_.closed_frontiers[0]));
+  SetCrateFace(grid_, kFreeCell);
+  const Plan reopened = Decide(FrontierStrategyOptions::NearestFrontier());
+  ASSERT_EQ(reopened.goals.size(), 1u);
+  EXPECT_GT(reopened.goals[0].position.x(), 6.0);
+  ASSERT_EQ(reopened.dropped.size(), 1u);
+  EXPECT_EQ(reopened.dropped[0].reason, GoalDropReason::kBlacklisted);
+  EXPECT_TRUE(NearCrate(reopened.dropped[0].position));
+  // Off, the frontier is a goal again.
+  FrontierStrategyOptions off = FrontierStrategyOptions::NearestFrontier();
+  off.reopened_radius_m = 0.0;
+  EXPECT_TRUE(NearCrate(Decide(off).goals[0].position));
+}
+
+TEST_F(FrontierStrategyTest, AFrontierSeenThroughIsNotRecordedAsClosed) {
+  ASSERT_EQ(Decide(FrontierStrategyOptions::NearestFrontier()).goals.size(), 2u);
+  grid_ = RasterizeFloorPlan(plan_, 0.05);  // the crate's corner and the hall's end seen
+  const Plan seen = Decide(FrontierStrategyOptions::NearestFrontier());
+  EXPECT_TRUE(seen.done);
+  EXPECT_TRUE(state_.closed_frontiers.empty());
+  EXPECT_TRUE(state_.frontier_goals.empty());
+}
+
 TEST_F(FrontierStrategyTest, InformationGreedyGoesToTheWidestFrontier) {
   const Plan plan = Decide(FrontierStrategyOptions::InformationGreedy());
   ASSERT_EQ(plan.goals.size(), 2u);

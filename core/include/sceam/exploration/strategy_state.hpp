@@ -23,6 +23,10 @@ struct StrategyState {
   std::vector<Point2> failed_goals;
   // Goals reported reached: SCEAM counts them as visited, like trajectory nodes.
   std::vector<Point2> reached_goals;
+  // The last frontier plan's goals, and where one of them closed with unknown space still
+  // beside it (its cells turned occupied, not seen through): FrontierStrategy.
+  std::vector<Point2> frontier_goals;
+  std::vector<Point2> closed_frontiers;
   // The last plan's goals, so that the next plan can keep their ids.
   std::vector<IssuedGoal> issued_goals;
   std::uint64_t next_goal_id = 1;

@@ -76,6 +76,7 @@ void VisitFields(V& v, FrontierStrategyOptions& o) {
   v.Number("potential_scale", o.potential_scale, {0.0, 1e6});
   v.Number("gain_scale", o.gain_scale, {0.0, 1e6});
   v.Choice("goal_cell", o.goal_cell, kFrontierGoalCells);
+  v.Number("reopened_radius_m", o.reopened_radius_m, {0.0, 100.0});
 }
 
 template <typename V>
