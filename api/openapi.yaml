@@ -302,7 +302,14 @@ components:
           type: object
           additionalProperties: false
           properties:
-            buffer_m: {type: number, minimum: -5, maximum: 5, description: 'beta; 0 disables'}
+            buffer_m:
+              type: number
+              minimum: -5
+              maximum: 5
+              description: >-
+                beta; 0 disables. Applied to a floor plan's polygons only: a scan map's
+                polygons come buffered by mapping.polygon.buffer_m already, and a second
+                buffer would close 0.8 m doors.
             simplify_tolerance_m: {type: number, minimum: 0, maximum: 1, description: 'gamma'}
         sampling:
           type: object

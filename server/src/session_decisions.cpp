@@ -53,6 +53,7 @@ Session::DecisionInputs Session::DecisionInputsLocked(const std::optional<Pose2>
   if (flush && scanned) mapper_->Polygons();
   const PolygonView polygons = PolygonsLocked();
   inputs.revision = polygons.revision;
+  inputs.source = polygons.source;
   inputs.polygons = polygons.polygons;
   inputs.grid = GridLocked();
   inputs.nodes = mapper_->trajectory().nodes();
@@ -79,7 +80,7 @@ std::shared_ptr<const IssuedPlan> Session::Decide(const PlanRequest& request) {
   const auto start = Clock::now();
   auto stage_start = start;
   const std::unique_ptr<ExplorationStrategy> strategy =
-      MakeStrategy(issued->strategy, config_.Strategy());
+      MakeStrategy(issued->strategy, StrategyOptionsFor(inputs.source));
   const MapView view{*inputs.polygons, inputs.grid, inputs.nodes};
   issued->plan = strategy->Decide(view, inputs.pose, inputs.state, [&](std::string_view stage) {
     metrics_.ObserveStage("decision_" + std::string(stage), SecondsSince(stage_start));
@@ -167,7 +168,8 @@ UnvisitedView Session::Unvisited(std::optional<StrategyPreset> requested) {
     view.plan_id = last->plan_id;
   } else {
     const MapView map{*inputs.polygons, inputs.grid, inputs.nodes};
-    plan = MakeStrategy(preset, config_.Strategy())->Decide(map, inputs.pose, inputs.state);
+    plan = MakeStrategy(preset, StrategyOptionsFor(inputs.source))
+               ->Decide(map, inputs.pose, inputs.state);
   }
   view.candidates = std::move(plan.candidates);
   view.remaining = std::move(plan.remaining);

@@ -7,6 +7,10 @@
 
 namespace sceam::server {
 
+StrategyOptions Session::StrategyOptionsFor(MapSource source) const {
+  return source == MapSource::kScans ? ForScanPolygons(config_.Strategy()) : config_.Strategy();
+}
+
 MapSource Session::SourceLocked() const {
   if (floor_plan_) return MapSource::kFloorPlan;
   if (mapper_->scan_count() > 0) return MapSource::kScans;
@@ -116,8 +120,8 @@ ViewpointView Session::Viewpoints() {
   }
   ViewpointCache::Result result = viewpoints_.Get(polygons.revision, [&] {
     const auto start = std::chrono::steady_clock::now();
-    ViewpointCache::Computed computed{DetectViewpoints(*polygons.polygons, config_.viewpoints),
-                                      0.0};
+    ViewpointCache::Computed computed{
+        DetectViewpoints(*polygons.polygons, StrategyOptionsFor(polygons.source).viewpoints), 0.0};
     computed.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     metrics_.ObserveStage("viewpoints", computed.seconds);

@@ -40,7 +40,14 @@ class FloorPlanTest(DaemonTestCase):
                 plan = response.json()
                 self.assertEqual(plan["format"], "polygon")
                 self.assertGreater(plan["area_m2"], 1.0)
-                self.check_viewpoints(sid, plan)
+                viewpoints = self.check_viewpoints(sid, plan)
+                # A plan as drawn gets the viewpoints' own buffer (0.25 m; a scan map,
+                # buffered already, does not).
+                mesh, drawn = viewpoints["mesh"]["bounds"], plan["bounds"]
+                for got, want in zip(mesh["min"] + mesh["max"],
+                                     [b + 0.25 for b in drawn["min"]] +
+                                     [b - 0.25 for b in drawn["max"]]):
+                    self.assertAlmostEqual(got, want, delta=0.05)
                 session = self.client.get(f"/v1/sessions/{sid}").json()
                 self.assertEqual(session["status"], "floor_plan")
                 self.assertAlmostEqual(session["free_area_m2"], plan["area_m2"])

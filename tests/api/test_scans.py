@@ -84,6 +84,14 @@ class ScanStreamTest(DaemonTestCase):
         self.assertEqual(viewpoints["source"], "scans")
         self.assertEqual(viewpoints["revision"], session["revision"])
         self.assertGreater(len(viewpoints["viewpoints"]), 0)
+        # The scan polygons come buffered already: the visibility mesh spans the polygon
+        # map, not a second, 0.25 m narrower, buffer of it.
+        xs = [x for part in polygon["geometry"]["coordinates"] for x, _ in part[0]]
+        ys = [y for part in polygon["geometry"]["coordinates"] for _, y in part[0]]
+        bounds = viewpoints["mesh"]["bounds"]
+        for got, polygon_bound in zip(bounds["min"] + bounds["max"],
+                                      [min(xs), min(ys), max(xs), max(ys)]):
+            self.assertAlmostEqual(got, polygon_bound, delta=0.05)
         self.client.delete(f"/v1/sessions/{sid}")
 
     def test_a_retried_seq_is_applied_once(self):

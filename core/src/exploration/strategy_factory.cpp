@@ -60,6 +60,11 @@ std::string_view ToString(StrategyPreset preset) {
   return "unknown";
 }
 
+StrategyOptions ForScanPolygons(StrategyOptions options) {
+  options.viewpoints.prep.buffer_m = 0.0;
+  return options;
+}
+
 std::unique_ptr<ExplorationStrategy> MakeStrategy(StrategyPreset preset,
                                                   const StrategyOptions& options) {
   switch (preset) {

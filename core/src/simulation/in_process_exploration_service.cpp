@@ -8,7 +8,7 @@ namespace sceam {
 InProcessExplorationService::InProcessExplorationService(const MapperOptions& mapper,
                                                          StrategyPreset preset,
                                                          const StrategyOptions& strategy)
-    : mapper_(mapper), strategy_(MakeStrategy(preset, strategy)) {}
+    : mapper_(mapper), strategy_(MakeStrategy(preset, ForScanPolygons(strategy))) {}
 
 Result<ScanOutcome> InProcessExplorationService::AddScan(const OdometryScan& scan) {
   return mapper_.AddScan(scan);

@@ -62,5 +62,16 @@ TEST(StrategyFactoryTest, EveryStrategyReturnsTheSamePlanForTheSameSeed) {
   }
 }
 
+TEST(StrategyFactoryTest, ScanPolygonsAreNotBufferedTwice) {
+  StrategyOptions options;
+  options.viewpoints = ViewpointOptions::Defaults();  // a floor plan's: 0.25 m inwards
+  ASSERT_LT(options.viewpoints.prep.buffer_m, 0.0);
+  const StrategyOptions scans = ForScanPolygons(options);
+  EXPECT_EQ(scans.viewpoints.prep.buffer_m, 0.0);
+  EXPECT_EQ(scans.viewpoints.prep.simplify_tolerance_m,
+            options.viewpoints.prep.simplify_tolerance_m);
+  EXPECT_EQ(scans.memory.search_radius_m, options.memory.search_radius_m);
+}
+
 }  // namespace
 }  // namespace sceam

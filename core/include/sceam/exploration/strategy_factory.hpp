@@ -33,6 +33,12 @@ struct StrategyOptions {
   GoalPlanningOptions goals;
 };
 
+// The options for a map of scan polygons. Those come buffered by the mapper
+// (PolygonMapOptions::buffer_m); the viewpoints' own buffer is for a floor plan as drawn,
+// and the two together close 0.8 m doors (a 10-room house: 99.5 -> 81.6 % of its area, 10
+// -> 8 rooms).
+StrategyOptions ForScanPolygons(StrategyOptions options);
+
 // "sceam", "isceam", "nearest_frontier", "information_greedy", "hybrid25", "hybrid50",
 // "hybrid75"; an unknown name is an InputError on field "strategy".
 Result<StrategyPreset> ParseStrategyPreset(std::string_view name);

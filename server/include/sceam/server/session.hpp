@@ -105,6 +105,7 @@ class Session {
 
   struct DecisionInputs {
     std::uint64_t revision = 0;
+    MapSource source = MapSource::kNone;
     std::shared_ptr<const MultiPolygon> polygons;
     PlanningGrid grid;
     std::vector<Point2> nodes;
@@ -124,6 +125,8 @@ class Session {
   Result<ScanOutcome> ApplyScanLocked(const OdometryScan& input);
   std::uint64_t RevisionLocked() const { return mapper_->revision() + floor_plans_; }
   MapSource SourceLocked() const;
+  // The config's strategy options for a polygon map from `source` (ForScanPolygons).
+  StrategyOptions StrategyOptionsFor(MapSource source) const;
   PolygonView PolygonsLocked();
   void RequireGridLocked() const;
   // Plans which scans are new; fills `acks` for retries. Throws 409 for a seq that goes
