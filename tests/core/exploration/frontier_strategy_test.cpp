@@ -28,6 +28,15 @@ class FrontierStrategyTest : public ::testing::Test {
 
   static bool NearCrate(const Point2& p) { return p.x() < 2.0 && p.y() > 2.5; }
 
+  // The hall's end is the one goal left; the crate's frontier was dropped.
+  static void ExpectTheCrateDropped(const Plan& plan) {
+    ASSERT_EQ(plan.goals.size(), 1u);
+    EXPECT_GT(plan.goals[0].position.x(), 6.0);
+    ASSERT_EQ(plan.dropped.size(), 1u);
+    EXPECT_EQ(plan.dropped[0].reason, GoalDropReason::kBlacklisted);
+    EXPECT_TRUE(NearCrate(plan.dropped[0].position));
+  }
+
   MultiPolygon plan_;
   PlanningGrid grid_;
   StrategyState state_;
@@ -50,11 +59,7 @@ TEST_F(FrontierStrategyTest, AFrontierThatStayedWhereTheRobotStoodIsNotAGoalAgai
   ASSERT_EQ(first.goals.size(), 2u);
   ASSERT_TRUE(state_.Report(first.goals[0].id, std::nullopt, true));  // the crate's
   const Plan second = Decide(FrontierStrategyOptions::NearestFrontier());
-  ASSERT_EQ(second.goals.size(), 1u);
-  EXPECT_GT(second.goals[0].position.x(), 6.0);
-  ASSERT_EQ(second.dropped.size(), 1u);
-  EXPECT_EQ(second.dropped[0].reason, GoalDropReason::kBlacklisted);
-  EXPECT_TRUE(NearCrate(second.dropped[0].position));
+  ASSERT_NO_FATAL_FAILURE(ExpectTheCrateDropped(second));
   ASSERT_TRUE(state_.Report(second.goals[0].id, std::nullopt, true));
   const Plan third = Decide(FrontierStrategyOptions::NearestFrontier());
   EXPECT_TRUE(third.done);
@@ -84,12 +89,8 @@ TEST_F(FrontierStrategyTest, AFrontierThatClosedBesideTheUnknownAndOpenedAgainIs
   ASSERT_EQ(state_.closed_frontiers.size(), 1u);
   EXPECT_TRUE(NearCrate(state_.closed_frontiers[0]));
   SetCrateFace(grid_, kFreeCell);
-  const Plan reopened = Decide(FrontierStrategyOptions::NearestFrontier());
-  ASSERT_EQ(reopened.goals.size(), 1u);
-  EXPECT_GT(reopened.goals[0].position.x(), 6.0);
-  ASSERT_EQ(reopened.dropped.size(), 1u);
-  EXPECT_EQ(reopened.dropped[0].reason, GoalDropReason::kBlacklisted);
-  EXPECT_TRUE(NearCrate(reopened.dropped[0].position));
+  ASSERT_NO_FATAL_FAILURE(
+      ExpectTheCrateDropped(Decide(FrontierStrategyOptions::NearestFrontier())));
   // Off, the frontier is a goal again.
   FrontierStrategyOptions off = FrontierStrategyOptions::NearestFrontier();
   off.reopened_radius_m = 0.0;
