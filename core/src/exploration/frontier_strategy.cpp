@@ -9,12 +9,6 @@
 namespace sceam {
 namespace {
 
-bool IsNear(const std::vector<Point2>& points, const Point2& point, double radius_m) {
-  return std::any_of(points.begin(), points.end(), [&](const Point2& other) {
-    return (other - point).squaredNorm() <= radius_m * radius_m;
-  });
-}
-
 bool UnknownBeside(const PlanningGrid& grid, const GridCoord& cell) {
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
@@ -39,7 +33,7 @@ void RecordClosedFrontiers(const std::vector<Frontier>& frontiers, const Plannin
       });
     });
     if (!still_open && UnknownBeside(grid, grid.CellAt(goal)) &&
-        !IsNear(state.closed_frontiers, goal, 0.5 * radius_m)) {
+        !state.ClosedNear(goal, 0.5 * radius_m)) {
       state.closed_frontiers.push_back(goal);
     }
   }
@@ -74,7 +68,7 @@ Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyS
       ++stood_at;
       continue;
     }
-    if (IsNear(state.closed_frontiers, position, frontier_.reopened_radius_m)) {
+    if (state.ClosedNear(position, frontier_.reopened_radius_m)) {
       plan.dropped.push_back({position, GoalDropReason::kBlacklisted});
       ++reopened;
       continue;

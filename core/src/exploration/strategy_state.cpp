@@ -47,6 +47,10 @@ bool StrategyState::IsBlacklisted(const Point2& point, double radius_m) const {
   return AnyWithin(failed_goals, point, radius_m);
 }
 
+bool StrategyState::ClosedNear(const Point2& point, double radius_m) const {
+  return AnyWithin(closed_frontiers, point, radius_m);
+}
+
 bool StrategyState::WasReachedNear(const Point2& point, double radius_m) const {
   return AnyWithin(reached_goals, point, radius_m);
 }

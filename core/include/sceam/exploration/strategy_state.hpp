@@ -41,6 +41,8 @@ struct StrategyState {
   bool Report(std::uint64_t id, const std::optional<Point2>& position, bool reached);
 
   bool IsBlacklisted(const Point2& point, double radius_m) const;
+  // Whether a frontier closed within radius_m of `point`.
+  bool ClosedNear(const Point2& point, double radius_m) const;
   // Whether a goal reported reached lies within radius_m of `point`.
   bool WasReachedNear(const Point2& point, double radius_m) const;
 
