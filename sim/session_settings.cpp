@@ -8,14 +8,9 @@ namespace sceam::sim {
 
 server::SessionConfig SessionConfigOf(const ExperimentSettings& settings) {
   server::SessionConfig config;
-  config.viewpoints = settings.strategy_options.viewpoints;
   config.mapping = settings.mapper;
   config.exploration.strategy = settings.strategy;
-  config.exploration.memory = settings.strategy_options.memory;
-  config.exploration.completion = settings.strategy_options.completion;
-  config.exploration.isceam = settings.strategy_options.isceam;
-  config.exploration.frontier = settings.strategy_options.frontier;
-  config.exploration.goals = settings.strategy_options.goals;
+  config.SetStrategy(settings.strategy_options);
   return config;
 }
 

@@ -38,6 +38,15 @@ StrategyOptions SessionConfig::Strategy() const {
   return options;
 }
 
+void SessionConfig::SetStrategy(const StrategyOptions& options) {
+  viewpoints = options.viewpoints;
+  exploration.memory = options.memory;
+  exploration.completion = options.completion;
+  exploration.isceam = options.isceam;
+  exploration.frontier = options.frontier;
+  exploration.goals = options.goals;
+}
+
 namespace {
 
 void CheckConsistency(const SessionConfig& config, const std::string& path) {

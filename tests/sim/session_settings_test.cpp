@@ -15,9 +15,9 @@ TEST(SessionSettingsTest, AConfigSetsWhatItNamesAndKeepsTheSimulatorsDefaults) {
                                  {"exploration", {{"strategy", "sceam"}}}};
   ASSERT_TRUE(ApplySessionConfig(config, settings));
   EXPECT_DOUBLE_EQ(settings.mapper.grid.no_return_clear_m, 5.0);
-  // A session's own default buffers the viewpoints' polygon by 0.25 m; the simulator's
-  // (the scan polygons are already buffered) does not, and a config that is silent on it
-  // keeps the simulator's.
+  // A session's config default buffers the viewpoints' polygon by 0.25 m (for a floor
+  // plan); the simulator's (the scan polygons are already buffered) does not, and a config
+  // that is silent on it keeps the simulator's.
   EXPECT_EQ(settings.strategy_options.viewpoints.prep.buffer_m,
             defaults.strategy_options.viewpoints.prep.buffer_m);
   EXPECT_NE(settings.strategy_options.viewpoints.prep.buffer_m,

@@ -32,6 +32,8 @@ struct SessionConfig {
   ExplorationConfig exploration;
 
   StrategyOptions Strategy() const;
+  // Its inverse: every strategy option but the preset (exploration.strategy).
+  void SetStrategy(const StrategyOptions& options);
 };
 
 // `config` of POST /v1/sessions: absent keys keep core's defaults, unknown keys are a
