@@ -223,6 +223,15 @@ components:
                 thresholds: {$ref: '#/components/schemas/CellThresholds'}
                 unknown_is_traversable: {type: boolean}
                 goal_snap_radius_m: {type: number, minimum: 0, maximum: 100}
+                squeeze_radius_m:
+                  description: >-
+                    When no goal is reachable with robot_radius_m, goals and paths are
+                    searched again with this clearance, and a plan found so says it in
+                    clearance_m. 0 (the default), or a value not below robot_radius_m, turns
+                    it off: the robot's safety margin is its owner's to give up.
+                  type: number
+                  minimum: 0
+                  maximum: 10
             order:
               type: object
               additionalProperties: false
@@ -809,8 +818,8 @@ components:
     Plan:
       type: object
       required: [plan_id, revision, strategy, pose, status, done, reason, goals, first_goal, path,
-                 path_length_m, candidates, remaining, dropped, order, search_radius_m, meshes,
-                 compute_ms]
+                 path_length_m, candidates, remaining, dropped, order, search_radius_m,
+                 clearance_m, meshes, compute_ms]
       additionalProperties: false
       properties:
         plan_id: {type: integer, minimum: 1}
@@ -861,6 +870,14 @@ components:
             iterations: {type: integer, minimum: 0}
             length_m: {type: number, minimum: 0}
         search_radius_m: {type: number, minimum: 0}
+        clearance_m:
+          type: [number, 'null']
+          minimum: 0
+          description: >-
+            null, or the squeeze: no goal was reachable with the robot's radius
+            (exploration.goals.paths.robot_radius_m), and these goals and the path are
+            reachable with this smaller clearance (squeeze_radius_m). The robot gives up its
+            safety margin to get there.
         meshes:
           type: array
           description: The mesh layers this decision computed (GET .../mesh?layer=).

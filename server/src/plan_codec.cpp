@@ -163,6 +163,7 @@ nlohmann::json EncodeIssuedPlan(const IssuedPlan& issued) {
             {"iterations", plan.order_iterations},
             {"length_m", plan.order_length_m}}},
           {"search_radius_m", plan.search_radius_m},
+          {"clearance_m", plan.clearance_m ? nlohmann::json(*plan.clearance_m) : nlohmann::json()},
           {"meshes", std::move(meshes)},
           {"compute_ms", issued.compute_ms}};
 }
@@ -202,6 +203,8 @@ IssuedPlan DecodeIssuedPlan(const nlohmann::json& json) {
   plan.order_iterations = static_cast<int>(order.Required("iterations").Integer());
   plan.order_length_m = order.Required("length_m").Number();
   plan.search_radius_m = root.Required("search_radius_m").Number();
+  // Absent from plans journalled before the squeeze existed.
+  if (auto clearance = root.Optional("clearance_m")) plan.clearance_m = clearance->Number();
   return issued;
 }
 

@@ -147,6 +147,8 @@ for name, config, field in [
          "mapping.grid.no_return_clear_m"),
         ("reopened_radius_negative", {"exploration": {"frontier": {"reopened_radius_m": -1}}},
          "exploration.frontier.reopened_radius_m"),
+        ("squeeze_radius_negative", {"exploration": {"goals": {"paths": {"squeeze_radius_m": -1}}}},
+         "exploration.goals.paths.squeeze_radius_m"),
         ("max_cells_above_daemon", {"mapping": {"grid": {"max_cells": 99999999}}},
          "mapping.grid.max_cells"),
         ("sensor_offset_far", {"mapping": {"sensor_offset": {"x": 50}}}, "mapping.sensor_offset.x"),

@@ -100,6 +100,36 @@ class PlanTest(DaemonTestCase):
         plan = self.plan(sid, {"pose": {"x": start["x"], "y": start["y"], "theta": 0.0}})
         self.assertTrue(plan["goals"], plan)
 
+    def test_a_door_narrower_than_the_margin_is_squeezed_through(self):
+        # Two 4 m rooms and a 0.55 m door: about 0.45 m free on the session's raster, shut
+        # at the robot's 0.25 m radius, open at the 0.2 m squeeze.
+        door = {"outer": [[0, 0], [4, 0], [4, 1.725], [4.2, 1.725], [4.2, 0], [8.2, 0], [8.2, 4],
+                          [4.2, 4], [4.2, 2.275], [4, 2.275], [4, 4], [0, 4]]}
+        plans = {}
+        for squeeze in (0.2, None):
+            config = None if squeeze is None else {
+                "exploration": {"goals": {"paths": {"squeeze_radius_m": squeeze}}}}
+            sid = self.client.create_session(config)
+            self.assertEqual(self.client.put(f"/v1/sessions/{sid}/floorplan", json.dumps(door),
+                                             content_type="application/json").status, 200)
+            viewpoints = self.client.get(f"/v1/sessions/{sid}/viewpoints").json()["viewpoints"]
+            # Room A's viewpoint reached and the robot standing there, room B's is left.
+            here = next(v for v in viewpoints if v["x"] < 4)
+            self.assertEqual(self.client.post(f"/v1/sessions/{sid}/goals/1/result",
+                                              {"outcome": "reached",
+                                               "position": [here["x"], here["y"]]}).status, 200)
+            plans[squeeze] = self.plan(sid, {"pose": {"x": here["x"], "y": here["y"], "theta": 0}})
+        squeezed, kept_out = plans[0.2], plans[None]  # the default: no squeeze
+        self.assertEqual(squeezed["status"], "goals_ahead", squeezed)
+        self.assertEqual(squeezed["clearance_m"], 0.2)
+        self.assertIn("with 0.2 m clearance", squeezed["reason"])
+        self.assertGreater(squeezed["goals"][0]["position"][0], 4.2)
+        self.assertGreater(squeezed["path"][-1][0], 4.2)
+        self.assertEqual(kept_out["status"], "no_reachable_goal", kept_out)
+        self.assertTrue(kept_out["done"])
+        self.assertIsNone(kept_out["clearance_m"])
+        self.assertIn("unreachable", [d["reason"] for d in kept_out["dropped"]])
+
     def test_unvisited_set_and_mesh_layers(self):
         sid = self.scanned_session()
         fresh = self.client.get(f"/v1/sessions/{sid}/viewpoints?strategy=sceam").json()

@@ -54,7 +54,8 @@ class SessionApiTest(DaemonTestCase):
                               "grid": {"resolution_m": 0.1, "no_return_clear_m": 5.0,
                                        "region": {"min": [-5, -5], "max": [5, 5]}},
                               "polygon": {"max_range_m": 8.0}},
-                  "exploration": {"frontier": {"reopened_radius_m": 0.0}}}
+                  "exploration": {"frontier": {"reopened_radius_m": 0.0},
+                                  "goals": {"paths": {"squeeze_radius_m": 0.2}}}}
         sid = self.client.create_session(config, name="round trip")
         echoed = self.client.get(f"/v1/sessions/{sid}").json()
         self.assertEqual(echoed["name"], "round trip")
@@ -64,11 +65,13 @@ class SessionApiTest(DaemonTestCase):
                          {"min": [-5, -5], "max": [5, 5]})
         self.assertEqual(echoed["config"]["mapping"]["grid"]["no_return_clear_m"], 5.0)
         self.assertEqual(echoed["config"]["exploration"]["frontier"]["reopened_radius_m"], 0.0)
+        self.assertEqual(echoed["config"]["exploration"]["goals"]["paths"]["squeeze_radius_m"], 0.2)
         defaults = self.client.post("/v1/sessions").json()
         self.assertEqual(defaults["config"]["mapping"]["grid"]["no_return_clear_m"], 0.0)  # off
         self.assertEqual(
             defaults["config"]["exploration"]["completion"]["frontier"]["reopened_radius_m"], 1.0)
         self.assertIsNone(defaults["config"]["mapping"]["polygon"]["max_range_m"])  # no limit
+        self.assertEqual(defaults["config"]["exploration"]["goals"]["paths"]["squeeze_radius_m"], 0.0)
         self.client.delete(f"/v1/sessions/{defaults['id']}")
         # The complete config is itself a valid request, and means the same.
         again = self.client.create_session(echoed["config"])

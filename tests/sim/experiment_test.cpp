@@ -115,7 +115,8 @@ TEST(ExperimentExplorableTest, EachStartOnAPlanGetsItsOwnCeiling) {
 
 // A real office map (ROS map_server): nearest frontier drives into a narrow passage at
 // its west end that the map then closes behind it (every frontier left unreachable, at
-// 75 % of the area). Seed 1, planning every 2 s while driving.
+// 75 % of the area, when it neither backs out nor squeezes through). Seed 1, planning
+// every 2 s while driving.
 TEST(ExperimentBacktrackTest, ARobotCorneredOnItsOwnMapBacksOutTheWayItCame) {
   const Result<ExperimentPlan> plan = LoadExperimentPlan(
       std::string(SCEAM_SHARED_DIR) + "/data/maps/UMA_236_237/UMA_236_237.yaml", std::nullopt);
@@ -131,6 +132,11 @@ TEST(ExperimentBacktrackTest, ARobotCorneredOnItsOwnMapBacksOutTheWayItCame) {
   EXPECT_GE(backed_out.record.backtracks, 1);
   EXPECT_GT(backed_out.metrics.area_explored, 0.9);
   EXPECT_LT(backed_out.record.bumps, 50);
+  // The passage is closed only by the robot's safety margin: squeezing gets it out too.
+  settings.strategy_options.goals.paths.squeeze_radius_m = 0.2;
+  const ExperimentResult squeezed_out = RunExperiment(*plan, settings);
+  EXPECT_EQ(squeezed_out.record.backtracks, 0);
+  EXPECT_GT(squeezed_out.metrics.area_explored, 0.9);
 }
 
 // Generated house 13: the corridor's last door is seen only edge-on, and the middle of

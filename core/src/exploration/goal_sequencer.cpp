@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <numeric>
 #include <optional>
 #include <unordered_map>
@@ -132,25 +134,56 @@ void OrderByCost(std::vector<Resolved>& goals, const GoalOrdering& ordering) {
   });
 }
 
+// The goals reachable on the map inflated as `paths` says, with the grid and search that
+// found them: the order and the path are searched on them too.
+struct Reach {
+  std::unique_ptr<TraversabilityGrid> grid;
+  std::unique_ptr<GridSearch> search;
+  std::optional<int> robot_cell;  // none: the robot stands in an obstacle's inflation
+  std::vector<Resolved> goals;
+  std::vector<DroppedGoal> dropped;
+};
+
+Reach GridFor(const PlanningGrid& map, const PathPlanningOptions& paths, const Pose2& robot) {
+  Reach reach;
+  reach.grid = std::make_unique<TraversabilityGrid>(map, paths);
+  reach.search = std::make_unique<GridSearch>(*reach.grid);
+  reach.robot_cell = reach.grid->NearestTraversable(robot.Translation(), paths.goal_snap_radius_m);
+  return reach;
+}
+
+void ResolveOn(Reach& reach, std::span<const GoalCandidate> candidates,
+               const GoalPlanningOptions& options, const StrategyState& state) {
+  if (!reach.robot_cell) return;
+  reach.goals = Resolve(candidates, *reach.grid, *reach.search, *reach.robot_cell, options, state,
+                        reach.dropped);
+}
+
 }  // namespace
 
 void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering& ordering,
                    const PlanningGrid& grid, const Pose2& robot, const GoalPlanningOptions& options,
                    StrategyState& state, Plan& plan, const StageCallback& on_stage_done) {
-  const TraversabilityGrid traversability(grid, options.paths);
-  GridSearch search(traversability);
+  Reach reach = GridFor(grid, options.paths, robot);
   Notify(on_stage_done, "planning_grid");
-  const std::optional<int> robot_cell =
-      traversability.NearestTraversable(robot.Translation(), options.paths.goal_snap_radius_m);
-  if (!robot_cell) {
+  ResolveOn(reach, candidates, options, state);
+  if (reach.goals.empty() && options.paths.CanSqueeze()) {
+    Reach squeezed = GridFor(grid, options.paths.Squeezed(), robot);
+    ResolveOn(squeezed, candidates, options, state);
+    if (!squeezed.goals.empty()) {
+      reach = std::move(squeezed);
+      plan.clearance_m = options.paths.squeeze_radius_m;
+    }
+  }
+  Notify(on_stage_done, "reachability");
+  plan.dropped.insert(plan.dropped.end(), reach.dropped.begin(), reach.dropped.end());
+  if (!reach.robot_cell) {
     plan.status = PlanStatus::kRobotBlocked;
     plan.done = false;
     plan.reason = "the robot is not on traversable space of the planning grid";
     return;
   }
-  std::vector<Resolved> goals =
-      Resolve(candidates, traversability, search, *robot_cell, options, state, plan.dropped);
-  Notify(on_stage_done, "reachability");
+  std::vector<Resolved>& goals = reach.goals;
   if (goals.empty()) {
     plan.status = PlanStatus::kNoReachableGoal;
     plan.done = true;
@@ -159,15 +192,16 @@ void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering
     return;
   }
   if (ordering.kind == GoalOrdering::Kind::kShortestOpenPath) {
-    OrderByOpenPath(goals, search, options.order, plan, on_stage_done);
+    OrderByOpenPath(goals, *reach.search, options.order, plan, on_stage_done);
   } else {
     OrderByCost(goals, ordering);
   }
   Notify(on_stage_done, "order");
 
   for (const Resolved& goal : goals) plan.goals.push_back(goal.goal);
-  if (const std::optional<GridPath> path = search.AStar(*robot_cell, goals.front().cell)) {
-    plan.path = PathPolyline(traversability, *path);
+  if (const std::optional<GridPath> path =
+          reach.search->AStar(*reach.robot_cell, goals.front().cell)) {
+    plan.path = PathPolyline(*reach.grid, *path);
     plan.path_length_m = path->length_m;
   }
   Notify(on_stage_done, "path");
@@ -175,6 +209,12 @@ void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering
   plan.status = PlanStatus::kGoalsAhead;
   plan.done = false;
   plan.reason = std::to_string(plan.goals.size()) + " goal(s) ahead";
+  if (plan.clearance_m) {
+    char clearance[64];
+    std::snprintf(clearance, sizeof clearance, " (with %g m clearance, not %g m)",
+                  *plan.clearance_m, options.paths.robot_radius_m);
+    plan.reason += clearance;
+  }
 }
 
 }  // namespace sceam

@@ -90,7 +90,9 @@ std::vector<Point2> ViewOrigins(const TraversabilityGrid& grid, const GridSearch
 std::vector<std::uint8_t> ExplorableCells(const World& world, const PlanningGrid& truth,
                                           const Point2& start, const ExplorableOptions& options) {
   std::vector<std::uint8_t> seen(truth.values.size(), 0);
-  const TraversabilityGrid grid(truth, options.paths);
+  // Where the robot can go when it squeezes through: its last resort is still its reach.
+  const TraversabilityGrid grid(
+      truth, options.paths.CanSqueeze() ? options.paths.Squeezed() : options.paths);
   GridSearch search(grid);
   const std::optional<int> start_cell =
       grid.NearestTraversable(start, options.paths.goal_snap_radius_m);

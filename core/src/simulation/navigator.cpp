@@ -43,6 +43,8 @@ void Navigator::SetGoal(const Point2& goal, std::vector<Point2> path, const Poin
   travel_s_ = 0.0;
   AllowFor(path);
   planned_on_map_ = false;
+  squeezing_ = false;
+  follower_.SetLookahead(options_.follower.lookahead_m);
   follower_.SetPath(std::move(path));
   stuck_anchor_s_ = now_s;
   stuck_anchor_ = Point2::Constant(std::numeric_limits<double>::quiet_NaN());  // set by Update
@@ -68,54 +70,80 @@ bool Navigator::WantsMap(double now_s) const {
 
 void Navigator::UpdateMap(const PlanningGrid& map, const Pose2& pose, double now_s) {
   if (state_ != NavigationState::kActive) return;
-  grid_ = std::make_unique<TraversabilityGrid>(map, options_.planning);
-  search_ = std::make_unique<GridSearch>(*grid_);
+  wide_.emplace(map, options_.planning);
+  tight_.reset();
+  if (squeezing_) tight_.emplace(map, options_.planning.Squeezed());
   last_map_s_ = now_s;
   if (!planned_on_map_ || now_s - last_plan_s_ >= options_.replan_period_s || PathBlocked()) {
     last_plan_s_ = now_s;
-    Replan(pose);
+    Replan(map, pose);
   }
 }
 
+Navigator::Planner::Planner(const PlanningGrid& map, const PathPlanningOptions& options)
+    : grid(std::make_unique<TraversabilityGrid>(map, options)),
+      search(std::make_unique<GridSearch>(*grid)) {}
+
 bool Navigator::PathBlocked() const {
+  const TraversabilityGrid& grid = *(squeezing_ ? tight_ : wide_)->grid;
   const std::vector<Point2>& path = follower_.path();
-  const double step = grid_->resolution() / 2.0;
+  const double step = grid.resolution() / 2.0;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Point2 edge = path[i] - path[i - 1];
     const int samples = static_cast<int>(edge.norm() / step) + 1;
     for (int k = 0; k <= samples; ++k) {
       const Point2 point = path[i - 1] + edge * (static_cast<double>(k) / samples);
-      if (!grid_->IsTraversable(grid_->CellAt(point))) return true;
+      if (!grid.IsTraversable(grid.CellAt(point))) return true;
     }
   }
   return false;
 }
 
-void Navigator::Replan(const Pose2& pose) {
-  ++replans_;
-  const double snap = options_.planning.goal_snap_radius_m;
-  const std::optional<int> start = grid_->NearestTraversable(pose.Translation(), snap);
+std::optional<std::vector<Point2>> Navigator::PathOn(const Planner& planner,
+                                                     const PathPlanningOptions& planning,
+                                                     const Pose2& pose, std::string& why) const {
+  const double snap = planning.goal_snap_radius_m;
+  const std::optional<int> start = planner.grid->NearestTraversable(pose.Translation(), snap);
   if (!start) {
-    Fail("the robot stands in an obstacle's inflation on its own map (no free cell within " +
-         ShortNumber(snap) + " m)");
-    return;
+    why = "the robot stands in an obstacle's inflation on its own map (no free cell within " +
+          ShortNumber(snap) + " m)";
+    return std::nullopt;
   }
-  const std::optional<int> goal = grid_->NearestTraversable(goal_, snap);
+  const std::optional<int> goal = planner.grid->NearestTraversable(goal_, snap);
   if (!goal) {
-    Fail("the goal lies in an obstacle, its inflation or unknown space on the robot's map (no " +
-         std::string("free cell within ") + ShortNumber(snap) + " m)");
-    return;
+    why = "the goal lies in an obstacle, its inflation or unknown space on the robot's map (no " +
+          std::string("free cell within ") + ShortNumber(snap) + " m)";
+    return std::nullopt;
   }
-  const std::optional<GridPath> path = search_->AStar(*start, *goal);
+  const std::optional<GridPath> path = planner.search->AStar(*start, *goal);
   if (!path) {
-    Fail("no path to the goal on the robot's map inflated by " +
-         ShortNumber(options_.planning.robot_radius_m) + " m (a passage narrower than the robot?)");
+    why = "no path to the goal on the robot's map inflated by " +
+          ShortNumber(planning.robot_radius_m) + " m (a passage narrower than the robot?)";
+    return std::nullopt;
+  }
+  return PathPolyline(*planner.grid, *path);
+}
+
+void Navigator::Replan(const PlanningGrid& map, const Pose2& pose) {
+  ++replans_;
+  std::string why;
+  std::optional<std::vector<Point2>> polyline = PathOn(*wide_, options_.planning, pose, why);
+  squeezing_ = false;
+  if (!polyline && options_.planning.CanSqueeze()) {
+    const PathPlanningOptions squeezed = options_.planning.Squeezed();
+    if (!tight_) tight_.emplace(map, squeezed);
+    std::string squeezed_why;  // the wide grid's reason is the one to act on
+    polyline = PathOn(*tight_, squeezed, pose, squeezed_why);
+    squeezing_ = polyline.has_value();
+  }
+  if (!polyline) {
+    Fail(std::move(why));
     return;
   }
-  std::vector<Point2> polyline = PathPolyline(*grid_, *path);
-  polyline.front() = pose.Translation();  // start where the robot is, not at its cell centre
-  AllowFor(polyline);
-  follower_.SetPath(std::move(polyline));
+  polyline->front() = pose.Translation();  // start where the robot is, not at its cell centre
+  follower_.SetLookahead(squeezing_ ? options_.squeeze_lookahead_m : options_.follower.lookahead_m);
+  AllowFor(*polyline);
+  follower_.SetPath(std::move(*polyline));
   planned_on_map_ = true;
 }
 

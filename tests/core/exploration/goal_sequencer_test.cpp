@@ -106,6 +106,43 @@ TEST_F(GoalSequencerTest, AFallbackTheRobotFailedToReachIsNotUsedAgain) {
   EXPECT_EQ(plan.dropped[0].reason, GoalDropReason::kUnreachable);
 }
 
+TEST_F(GoalSequencerTest, AGoalBehindAGapNarrowerThanTheRobotsMarginIsReachedBySqueezing) {
+  // The store room's wall gets a 0.45 m gap: shut at the robot's 0.25 m radius, open at
+  // the 0.2 m squeeze.
+  for (int y = 0; y < grid_.height; ++y) {
+    for (int x = 0; x < grid_.width; ++x) {
+      const Point2 c = grid_.CellCenter({x, y});
+      if (c.x() > 7.8 && c.x() < 8.0 && c.y() > 4.8 && c.y() < 5.25) {
+        grid_.values[grid_.Index({x, y})] = kFreeCell;
+      }
+    }
+  }
+  const GoalCandidate in_store_room{{9.0, 5.0}, 1.0, 0.0};
+  options_.paths.squeeze_radius_m = 0.2;
+  const Plan squeezed = Sequence({in_store_room});
+  ASSERT_EQ(squeezed.status, PlanStatus::kGoalsAhead) << squeezed.reason;
+  EXPECT_EQ(squeezed.clearance_m, 0.2);
+  EXPECT_NE(squeezed.reason.find("with 0.2 m clearance"), std::string::npos) << squeezed.reason;
+  EXPECT_TRUE(squeezed.dropped.empty());
+  ASSERT_FALSE(squeezed.path.empty());
+  EXPECT_LT((squeezed.path.back() - squeezed.goals[0].position).norm(), 1e-9);
+
+  // A goal the robot reaches with its margin comes first: no squeeze for the other.
+  const Plan with_margin = Sequence({in_store_room, {{5.0, 3.0}, 0.5, 0.0}});
+  ASSERT_EQ(with_margin.goals.size(), 1u);
+  EXPECT_EQ(with_margin.goals[0].requested, Point2(5.0, 3.0));
+  EXPECT_FALSE(with_margin.clearance_m);
+  ASSERT_EQ(with_margin.dropped.size(), 1u);
+  EXPECT_EQ(with_margin.dropped[0].reason, GoalDropReason::kUnreachable);
+
+  options_.paths.squeeze_radius_m = 0.0;
+  const Plan no_squeeze = Sequence({in_store_room});
+  EXPECT_EQ(no_squeeze.status, PlanStatus::kNoReachableGoal);
+  EXPECT_FALSE(no_squeeze.clearance_m);
+  ASSERT_EQ(no_squeeze.dropped.size(), 1u);
+  EXPECT_EQ(no_squeeze.dropped[0].reason, GoalDropReason::kUnreachable);
+}
+
 TEST_F(GoalSequencerTest, RobotOffTheFreeSpaceIsReportedNotDone) {
   const Plan plan = Sequence({{{5, 3}, 1.0, 0.0}}, Pose2{-5, -5, 0});
   EXPECT_EQ(plan.status, PlanStatus::kRobotBlocked);

@@ -18,12 +18,13 @@ struct Outcome {
 
 // Drives a noiseless robot with the plan itself as its map, until a verdict.
 Outcome Navigate(const MultiPolygon& plan, const Pose2& start, const Point2& goal,
-                 std::optional<double> arrival_radius_m = std::nullopt) {
+                 std::optional<double> arrival_radius_m = std::nullopt,
+                 const NavigatorOptions& options = {}) {
   const World world(plan);
   const PlanningGrid map = RasterizeFloorPlan(plan, 0.05);
   const DriveOptions drive_options;
   DifferentialDrive drive(world, drive_options, start);
-  Navigator navigator(NavigatorOptions{}, drive_options);
+  Navigator navigator(options, drive_options);
   navigator.SetGoal(goal, {}, start.Translation(), 0.0, arrival_radius_m);
   for (double t = 0.0; t < 200.0; t += 0.1) {
     if (navigator.WantsMap(t)) navigator.UpdateMap(map, drive.pose(), t);
@@ -46,6 +47,21 @@ TEST(NavigatorTest, ADoorNarrowerThanTheRobotFailsWithAReason) {
   ASSERT_EQ(outcome.status.state, NavigationState::kFailed);
   EXPECT_NE(outcome.status.reason.find("no path"), std::string::npos) << outcome.status.reason;
   EXPECT_LT(outcome.time_s, 1.0);
+}
+
+// A 0.55 m door, about 0.45 m free on the map (cells the wall touches are occupied): shut
+// by the robot's 0.25 m radius, open to its 0.2 m squeeze, wide enough for its 0.4 m body.
+TEST(NavigatorTest, ADoorNarrowerThanTheMarginButNotTheBodyIsSqueezedThrough) {
+  NavigatorOptions squeeze;
+  squeeze.planning.squeeze_radius_m = 0.2;
+  const Outcome squeezed =
+      Navigate(testing::TwoRoomPlan(0.55), {1.0, 1.0, 0.0}, {7.0, 3.0}, std::nullopt, squeeze);
+  EXPECT_EQ(squeezed.status.state, NavigationState::kReached) << squeezed.status.reason;
+
+  const Outcome kept_out = Navigate(testing::TwoRoomPlan(0.55), {1.0, 1.0, 0.0}, {7.0, 3.0});
+  ASSERT_EQ(kept_out.status.state, NavigationState::kFailed);
+  EXPECT_NE(kept_out.status.reason.find("inflated by 0.25 m"), std::string::npos)
+      << kept_out.status.reason;
 }
 
 TEST(NavigatorTest, AGoalSetBesideTheRobotIsApproachedCloser) {

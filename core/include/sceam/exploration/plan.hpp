@@ -72,6 +72,9 @@ struct Plan {
   int order_iterations = 0;
   double order_length_m = 0.0;   // robot through every goal, metres
   double search_radius_m = 0.0;  // SCEAM's memory radius in use (0 for frontiers)
+  // Set when the goals are reachable only with the paths' squeeze_radius_m, not with the
+  // robot's radius: the robot must give up its safety margin to get there.
+  std::optional<double> clearance_m;
   std::optional<Mesh> visibility_mesh;
   std::optional<Mesh> informative_mesh;
   std::optional<Mesh> combined_mesh;

@@ -17,6 +17,22 @@ struct PathPlanningOptions {
   // A goal inside an obstacle's inflation moves to the nearest traversable cell this close,
   // or is dropped. Also applied to the robot's own cell.
   double goal_snap_radius_m = 0.5;
+  // When nothing is reachable at robot_radius_m, goals and paths are searched again with
+  // this clearance (move_base's last recovery, which gives up the safety margin, not the
+  // body): speckled clutter and range noise on the robot's own map close passages the
+  // robot fits through. 0 (or not below robot_radius_m): off, the default, as the robot's
+  // margin is its owner's to give up. At the simulator's 0.2 m body it gained 20 area
+  // points on two cluttered SLAM maps but lengthened paths on others several times over
+  // (sim/SIMULATOR.md).
+  double squeeze_radius_m = 0.0;
+
+  bool CanSqueeze() const { return squeeze_radius_m > 0.0 && squeeze_radius_m < robot_radius_m; }
+  // These options with robot_radius_m = squeeze_radius_m.
+  PathPlanningOptions Squeezed() const {
+    PathPlanningOptions squeezed = *this;
+    squeezed.robot_radius_m = squeeze_radius_m;
+    return squeezed;
+  }
 
   friend bool operator==(const PathPlanningOptions&, const PathPlanningOptions&) = default;
 };

@@ -37,6 +37,9 @@ struct NavigatorOptions {
   double replan_period_s = 4.0;   // replan even when not blocked: the map grew
   double stuck_timeout_s = 10.0;  // failed when it moved less than stuck_distance_m for this long
   double stuck_distance_m = 0.1;
+  // Pure pursuit's lookahead on a squeezed path: with no margin left, the default cuts a
+  // corner into the wall.
+  double squeeze_lookahead_m = 0.15;
 };
 
 enum class NavigationState { kIdle, kActive, kReached, kFailed };
@@ -78,8 +81,19 @@ class Navigator {
   void Fail(std::string reason);
   // Extends the give-up time to what `path` takes at full speed, if that is longer.
   void AllowFor(const std::vector<Point2>& path);
+  // A planning grid and the search over it.
+  struct Planner {
+    Planner(const PlanningGrid& map, const PathPlanningOptions& options);
+    std::unique_ptr<TraversabilityGrid> grid;
+    std::unique_ptr<GridSearch> search;
+  };
   bool PathBlocked() const;
-  void Replan(const Pose2& pose);
+  // The path to goal_ on `planner`'s grid, or none and why.
+  std::optional<std::vector<Point2>> PathOn(const Planner& planner,
+                                            const PathPlanningOptions& planning, const Pose2& pose,
+                                            std::string& why) const;
+  // On the robot's radius, or else squeezed through with planning.squeeze_radius_m.
+  void Replan(const PlanningGrid& map, const Pose2& pose);
 
   NavigatorOptions options_;
   PathFollower follower_;
@@ -96,8 +110,9 @@ class Navigator {
   Point2 stuck_anchor_{0.0, 0.0};
   double stuck_anchor_s_ = 0.0;
   int replans_ = 0;
-  std::unique_ptr<TraversabilityGrid> grid_;
-  std::unique_ptr<GridSearch> search_;
+  std::optional<Planner> wide_;   // inflated by the robot's radius
+  std::optional<Planner> tight_;  // by the squeeze radius; built when needed
+  bool squeezing_ = false;        // the path follows tight_
 };
 
 }  // namespace sceam

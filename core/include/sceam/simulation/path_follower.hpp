@@ -28,6 +28,7 @@ class PathFollower {
   PathFollower(const PathFollowerOptions& options, const DriveOptions& limits);
 
   void SetPath(std::vector<Point2> path);
+  void SetLookahead(double lookahead_m) { options_.lookahead_m = lookahead_m; }
   DriveCommand Command(const Pose2& pose);
 
   // Path length from the robot's projection to the end.

@@ -92,6 +92,7 @@ void VisitFields(V& v, PathPlanningOptions& o) {
   v.Object("thresholds", o.thresholds);
   v.Boolean("unknown_is_traversable", o.unknown_is_traversable);
   v.Number("goal_snap_radius_m", o.goal_snap_radius_m, {0.0, 100.0});
+  v.Number("squeeze_radius_m", o.squeeze_radius_m, {0.0, 10.0});
 }
 
 template <typename V>
