@@ -225,10 +225,10 @@ components:
                 goal_snap_radius_m: {type: number, minimum: 0, maximum: 100}
                 squeeze_radius_m:
                   description: >-
-                    When no goal is reachable with robot_radius_m, goals and paths are
-                    searched again with this clearance, and a plan found so says it in
-                    clearance_m. 0 (the default), or a value not below robot_radius_m, turns
-                    it off: the robot's safety margin is its owner's to give up.
+                    Goals no path reaches with robot_radius_m are searched again with this
+                    clearance; those it reaches are planned after the others, with
+                    clearance_m set. 0 (the default), or a value not below robot_radius_m,
+                    turns it off: the robot's safety margin is its owner's to give up.
                   type: number
                   minimum: 0
                   maximum: 10
@@ -789,7 +789,7 @@ components:
         pose: {$ref: '#/components/schemas/Pose'}
     PlannedGoal:
       type: object
-      required: [id, position, requested, score, distance_m, arrival_radius_m, kind]
+      required: [id, position, requested, score, distance_m, arrival_radius_m, kind, clearance_m]
       additionalProperties: false
       properties:
         id:
@@ -815,6 +815,13 @@ components:
             A viewpoint (SCEAM, iSCEAM) is a spot to stand and scan from; a frontier is a
             spot to look past the known map from (the frontier strategies, and SCEAM's
             completion once no viewpoint is left).
+        clearance_m:
+          type: [number, 'null']
+          minimum: 0
+          description: >-
+            null, or the squeeze (exploration.goals.paths.squeeze_radius_m): the goal is
+            reachable only with this clearance, not the robot's radius. Such goals come
+            after the others.
     Plan:
       type: object
       required: [plan_id, revision, strategy, pose, status, done, reason, goals, first_goal, path,
@@ -874,10 +881,8 @@ components:
           type: [number, 'null']
           minimum: 0
           description: >-
-            null, or the squeeze: no goal was reachable with the robot's radius
-            (exploration.goals.paths.robot_radius_m), and these goals and the path are
-            reachable with this smaller clearance (squeeze_radius_m). The robot gives up its
-            safety margin to get there.
+            The first goal's clearance_m: null, or the clearance the path to it needs (no
+            goal was reachable with the robot's radius).
         meshes:
           type: array
           description: The mesh layers this decision computed (GET .../mesh?layer=).

@@ -71,7 +71,8 @@ nlohmann::json EncodeGoal(const PlannedGoal& goal) {
           {"score", goal.score},
           {"distance_m", goal.distance_m},
           {"arrival_radius_m", goal.arrival_radius_m},
-          {"kind", ToString(goal.kind)}};
+          {"kind", ToString(goal.kind)},
+          {"clearance_m", goal.clearance_m ? nlohmann::json(*goal.clearance_m) : nlohmann::json()}};
 }
 
 PlannedGoal DecodeGoal(const JsonReader& reader) {
@@ -83,6 +84,8 @@ PlannedGoal DecodeGoal(const JsonReader& reader) {
   goal.distance_m = reader.Required("distance_m").Number();
   goal.arrival_radius_m = reader.Required("arrival_radius_m").Number();
   goal.kind = FromName(reader.Required("kind"), kGoalKinds);
+  // Absent from goals journalled before the squeeze existed.
+  if (auto clearance = reader.Optional("clearance_m")) goal.clearance_m = clearance->Number();
   return goal;
 }
 

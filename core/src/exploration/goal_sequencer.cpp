@@ -167,12 +167,35 @@ void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering
   Reach reach = GridFor(grid, options.paths, robot);
   Notify(on_stage_done, "planning_grid");
   ResolveOn(reach, candidates, options, state);
-  if (reach.goals.empty() && options.paths.CanSqueeze()) {
+  std::vector<Resolved> squeezed_only;
+  const bool any_unreachable =
+      !reach.robot_cell ||
+      std::any_of(reach.dropped.begin(), reach.dropped.end(), [](const DroppedGoal& dropped) {
+        return dropped.reason == GoalDropReason::kUnreachable;
+      });
+  if (any_unreachable && options.paths.CanSqueeze()) {
     Reach squeezed = GridFor(grid, options.paths.Squeezed(), robot);
     ResolveOn(squeezed, candidates, options, state);
-    if (!squeezed.goals.empty()) {
-      reach = std::move(squeezed);
-      plan.clearance_m = options.paths.squeeze_radius_m;
+    for (Resolved& resolved : squeezed.goals) {
+      resolved.goal.clearance_m = options.paths.squeeze_radius_m;
+    }
+    if (reach.goals.empty()) {
+      if (!squeezed.goals.empty()) reach = std::move(squeezed);
+    } else {
+      // Kept behind the goals reachable with the margin, so that the set of goals does not
+      // change with where the robot stands (a goal missing from a plan counts as seen to),
+      // and dropped no more.
+      for (Resolved& resolved : squeezed.goals) {
+        const bool wide = std::any_of(
+            reach.goals.begin(), reach.goals.end(),
+            [&](const Resolved& r) { return r.goal.requested == resolved.goal.requested; });
+        if (!wide) squeezed_only.push_back(resolved);
+      }
+      std::erase_if(reach.dropped, [&](const DroppedGoal& dropped) {
+        return dropped.reason == GoalDropReason::kUnreachable &&
+               std::any_of(squeezed_only.begin(), squeezed_only.end(),
+                           [&](const Resolved& r) { return r.goal.requested == dropped.position; });
+      });
     }
   }
   Notify(on_stage_done, "reachability");
@@ -199,6 +222,11 @@ void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering
   Notify(on_stage_done, "order");
 
   for (const Resolved& goal : goals) plan.goals.push_back(goal.goal);
+  std::stable_sort(
+      squeezed_only.begin(), squeezed_only.end(),
+      [](const Resolved& a, const Resolved& b) { return a.goal.distance_m < b.goal.distance_m; });
+  for (const Resolved& goal : squeezed_only) plan.goals.push_back(goal.goal);
+  plan.clearance_m = plan.goals.front().clearance_m;
   if (const std::optional<GridPath> path =
           reach.search->AStar(*reach.robot_cell, goals.front().cell)) {
     plan.path = PathPolyline(*reach.grid, *path);
@@ -209,12 +237,15 @@ void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering
   plan.status = PlanStatus::kGoalsAhead;
   plan.done = false;
   plan.reason = std::to_string(plan.goals.size()) + " goal(s) ahead";
+  char clearance[96] = "";
   if (plan.clearance_m) {
-    char clearance[64];
     std::snprintf(clearance, sizeof clearance, " (with %g m clearance, not %g m)",
                   *plan.clearance_m, options.paths.robot_radius_m);
-    plan.reason += clearance;
+  } else if (!squeezed_only.empty()) {
+    std::snprintf(clearance, sizeof clearance, " (the last %zu only with %g m clearance)",
+                  squeezed_only.size(), options.paths.squeeze_radius_m);
   }
+  plan.reason += clearance;
 }
 
 }  // namespace sceam

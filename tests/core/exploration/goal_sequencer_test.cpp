@@ -122,18 +122,24 @@ TEST_F(GoalSequencerTest, AGoalBehindAGapNarrowerThanTheRobotsMarginIsReachedByS
   const Plan squeezed = Sequence({in_store_room});
   ASSERT_EQ(squeezed.status, PlanStatus::kGoalsAhead) << squeezed.reason;
   EXPECT_EQ(squeezed.clearance_m, 0.2);
+  EXPECT_EQ(squeezed.goals[0].clearance_m, 0.2);
   EXPECT_NE(squeezed.reason.find("with 0.2 m clearance"), std::string::npos) << squeezed.reason;
   EXPECT_TRUE(squeezed.dropped.empty());
   ASSERT_FALSE(squeezed.path.empty());
   EXPECT_LT((squeezed.path.back() - squeezed.goals[0].position).norm(), 1e-9);
 
-  // A goal the robot reaches with its margin comes first: no squeeze for the other.
+  // A goal the robot reaches with its margin comes first, the squeezed one after it (not
+  // dropped: a goal missing from a plan would count as seen to).
   const Plan with_margin = Sequence({in_store_room, {{5.0, 3.0}, 0.5, 0.0}});
-  ASSERT_EQ(with_margin.goals.size(), 1u);
+  ASSERT_EQ(with_margin.goals.size(), 2u);
   EXPECT_EQ(with_margin.goals[0].requested, Point2(5.0, 3.0));
-  EXPECT_FALSE(with_margin.clearance_m);
-  ASSERT_EQ(with_margin.dropped.size(), 1u);
-  EXPECT_EQ(with_margin.dropped[0].reason, GoalDropReason::kUnreachable);
+  EXPECT_FALSE(with_margin.goals[0].clearance_m);
+  EXPECT_EQ(with_margin.goals[1].requested, in_store_room.position);
+  EXPECT_EQ(with_margin.goals[1].clearance_m, 0.2);
+  EXPECT_FALSE(with_margin.clearance_m);  // the path goes to the first, with the margin
+  EXPECT_TRUE(with_margin.dropped.empty());
+  EXPECT_NE(with_margin.reason.find("the last 1 only with 0.2 m clearance"), std::string::npos)
+      << with_margin.reason;
 
   options_.paths.squeeze_radius_m = 0.0;
   const Plan no_squeeze = Sequence({in_store_room});

@@ -37,10 +37,12 @@ struct GoalOrdering {
 // failed goal are dropped, the others are moved onto the nearest traversable planning
 // cell (or dropped), their path lengths from the robot found by one Dijkstra
 // (unreachable ones dropped), then ordered, given stable ids, and the path to the first
-// one planned with A*. Fills plan.goals, dropped, path, the order fields and the status
-// (kNoReachableGoal when no candidate survives, kRobotBlocked when the robot is not on
-// traversable space). Stages: "planning_grid", "reachability", "geodesics" (open-path
-// ordering only), "order", "path".
+// one planned with A*. With paths.squeeze_radius_m on, candidates unreachable at the
+// robot's radius are searched again at the squeeze's: those it reaches follow the others
+// (by path length, clearance_m set), or are the plan when no other is. Fills plan.goals,
+// dropped, path, the order fields and the status (kNoReachableGoal when no candidate
+// survives, kRobotBlocked when the robot is not on traversable space). Stages: "planning_grid",
+// "reachability", "geodesics" (open-path ordering only), "order", "path".
 void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering& ordering,
                    const PlanningGrid& grid, const Pose2& robot, const GoalPlanningOptions& options,
                    StrategyState& state, Plan& plan, const StageCallback& on_stage_done = nullptr);

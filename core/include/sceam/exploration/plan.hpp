@@ -47,6 +47,9 @@ struct PlannedGoal {
   // be seen past.
   double arrival_radius_m = 0.3;
   GoalKind kind = GoalKind::kFrontier;
+  // Set when the goal is reachable only with the paths' squeeze_radius_m: the robot must
+  // give up its safety margin to get there. Such goals come after the others.
+  std::optional<double> clearance_m;
 };
 
 struct DroppedGoal {
@@ -70,11 +73,9 @@ struct Plan {
   OrderMethod order_method = OrderMethod::kTrivial;
   bool order_proven_optimal = false;
   int order_iterations = 0;
-  double order_length_m = 0.0;   // robot through every goal, metres
-  double search_radius_m = 0.0;  // SCEAM's memory radius in use (0 for frontiers)
-  // Set when the goals are reachable only with the paths' squeeze_radius_m, not with the
-  // robot's radius: the robot must give up its safety margin to get there.
-  std::optional<double> clearance_m;
+  double order_length_m = 0.0;        // robot through every goal, metres
+  double search_radius_m = 0.0;       // SCEAM's memory radius in use (0 for frontiers)
+  std::optional<double> clearance_m;  // the first goal's: the path's
   std::optional<Mesh> visibility_mesh;
   std::optional<Mesh> informative_mesh;
   std::optional<Mesh> combined_mesh;
