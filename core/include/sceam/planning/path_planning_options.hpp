@@ -17,13 +17,12 @@ struct PathPlanningOptions {
   // A goal inside an obstacle's inflation moves to the nearest traversable cell this close,
   // or is dropped. Also applied to the robot's own cell.
   double goal_snap_radius_m = 0.5;
-  // When nothing is reachable at robot_radius_m, goals and paths are searched again with
-  // this clearance (move_base's last recovery, which gives up the safety margin, not the
-  // body): speckled clutter and range noise on the robot's own map close passages the
-  // robot fits through. 0 (or not below robot_radius_m): off, the default, as the robot's
-  // margin is its owner's to give up. At the simulator's 0.2 m body it gained 20 area
-  // points on two cluttered SLAM maps but lengthened paths on others several times over
-  // (sim/SIMULATOR.md).
+  // Goals and paths no search reaches at robot_radius_m are searched again with this
+  // clearance (move_base's last recovery, which gives up the safety margin, not the body):
+  // speckled clutter and range noise on the robot's own map close passages the robot fits
+  // through. 0 (or not below robot_radius_m): off, the default, as the robot's margin is
+  // its owner's to give up. At the simulator's 0.2 m body it gains about 30 area points on
+  // two cluttered SLAM maps for 3-5 times their path (sim/SIMULATOR.md).
   double squeeze_radius_m = 0.0;
 
   bool CanSqueeze() const { return squeeze_radius_m > 0.0 && squeeze_radius_m < robot_radius_m; }
