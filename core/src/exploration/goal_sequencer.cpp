@@ -168,12 +168,14 @@ void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering
   Notify(on_stage_done, "planning_grid");
   ResolveOn(reach, candidates, options, state);
   std::vector<Resolved> squeezed_only;
-  const bool any_unreachable =
-      !reach.robot_cell ||
-      std::any_of(reach.dropped.begin(), reach.dropped.end(), [](const DroppedGoal& dropped) {
-        return dropped.reason == GoalDropReason::kUnreachable;
-      });
-  if (any_unreachable && options.paths.CanSqueeze()) {
+  // What a smaller clearance can change: no path, or no free cell outside the inflation.
+  auto squeezable = [](const DroppedGoal& dropped) {
+    return dropped.reason == GoalDropReason::kUnreachable ||
+           dropped.reason == GoalDropReason::kNoTraversableCell;
+  };
+  const bool any_squeezable =
+      !reach.robot_cell || std::any_of(reach.dropped.begin(), reach.dropped.end(), squeezable);
+  if (any_squeezable && options.paths.CanSqueeze()) {
     Reach squeezed = GridFor(grid, options.paths.Squeezed(), robot);
     ResolveOn(squeezed, candidates, options, state);
     for (Resolved& resolved : squeezed.goals) {
@@ -192,7 +194,7 @@ void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering
         if (!wide) squeezed_only.push_back(resolved);
       }
       std::erase_if(reach.dropped, [&](const DroppedGoal& dropped) {
-        return dropped.reason == GoalDropReason::kUnreachable &&
+        return squeezable(dropped) &&
                std::any_of(squeezed_only.begin(), squeezed_only.end(),
                            [&](const Resolved& r) { return r.goal.requested == dropped.position; });
       });
