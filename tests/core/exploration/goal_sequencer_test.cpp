@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "decision_fixtures.hpp"
+#include "sceam/planning/traversability_grid.hpp"
 
 namespace sceam {
 namespace {
@@ -147,6 +148,39 @@ TEST_F(GoalSequencerTest, AGoalBehindAGapNarrowerThanTheRobotsMarginIsReachedByS
   EXPECT_FALSE(no_squeeze.clearance_m);
   ASSERT_EQ(no_squeeze.dropped.size(), 1u);
   EXPECT_EQ(no_squeeze.dropped[0].reason, GoalDropReason::kUnreachable);
+}
+
+TEST_F(GoalSequencerTest, AGoalInTheMarginsInflationIsKeptBySqueezing) {
+  // With no snapping, a goal on a planning cell inside the 0.25 m inflation but outside
+  // the 0.15 m one has no traversable cell until the robot squeezes.
+  options_.paths.goal_snap_radius_m = 0.0;
+  PathPlanningOptions squeezed_paths = options_.paths;
+  squeezed_paths.robot_radius_m = 0.15;
+  const TraversabilityGrid wide(grid_, options_.paths);
+  const TraversabilityGrid tight(grid_, squeezed_paths);
+  std::optional<Point2> in_margin;
+  for (int y = 0; y < wide.height() && !in_margin; ++y) {
+    for (int x = 0; x < wide.width() && !in_margin; ++x) {
+      if (!wide.IsTraversable(GridCoord{x, y}) && tight.IsTraversable(GridCoord{x, y})) {
+        in_margin = wide.CellCenter(GridCoord{x, y});
+      }
+    }
+  }
+  ASSERT_TRUE(in_margin);
+  const GoalCandidate by_the_wall{*in_margin, 1.0, 0.0};
+  const GoalCandidate open_floor{{5.05, 3.05}, 0.5, 0.0};
+  const Plan without = Sequence({by_the_wall, open_floor});
+  ASSERT_EQ(without.goals.size(), 1u);
+  ASSERT_EQ(without.dropped.size(), 1u);
+  EXPECT_EQ(without.dropped[0].reason, GoalDropReason::kNoTraversableCell);
+
+  options_.paths.squeeze_radius_m = 0.15;
+  const Plan squeezed = Sequence({by_the_wall, open_floor});
+  ASSERT_EQ(squeezed.goals.size(), 2u);
+  EXPECT_EQ(squeezed.goals[0].requested, open_floor.position);
+  EXPECT_EQ(squeezed.goals[1].requested, by_the_wall.position);
+  EXPECT_EQ(squeezed.goals[1].clearance_m, 0.15);
+  EXPECT_TRUE(squeezed.dropped.empty());
 }
 
 TEST_F(GoalSequencerTest, RobotOffTheFreeSpaceIsReportedNotDone) {
