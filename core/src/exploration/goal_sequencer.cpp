@@ -64,8 +64,7 @@ std::vector<Resolved> Resolve(std::span<const GoalCandidate> candidates,
                                   .requested = candidate.position,
                                   .score = candidate.score,
                                   .arrival_radius_m = candidate.arrival_radius_m,
-                                  .kind = candidate.kind,
-                                  .clearance_m = std::nullopt},
+                                  .kind = candidate.kind},
                       *cell, candidate.gain, fallback_cell != cell ? fallback_cell : std::nullopt};
     const auto [it, inserted] = by_cell.try_emplace(*cell, snapped.size());
     if (inserted) {

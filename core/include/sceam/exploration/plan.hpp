@@ -49,7 +49,7 @@ struct PlannedGoal {
   GoalKind kind = GoalKind::kFrontier;
   // Set when the goal is reachable only with the paths' squeeze_radius_m: the robot must
   // give up its safety margin to get there. Such goals come after the others.
-  std::optional<double> clearance_m;
+  std::optional<double> clearance_m = std::nullopt;
 };
 
 struct DroppedGoal {
