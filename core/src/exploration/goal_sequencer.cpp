@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <memory>
 #include <numeric>
 #include <optional>
@@ -176,28 +177,37 @@ void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering
   const bool any_squeezable =
       !reach.robot_cell || std::any_of(reach.dropped.begin(), reach.dropped.end(), squeezable);
   if (any_squeezable && options.paths.CanSqueeze()) {
+    // Only what a smaller margin can change is retried; the other drops stand.
+    std::vector<GoalCandidate> retried;
+    if (!reach.robot_cell) {
+      retried.assign(candidates.begin(), candidates.end());
+    } else {
+      std::vector<Point2> positions;
+      for (const DroppedGoal& dropped : reach.dropped) {
+        if (squeezable(dropped)) positions.push_back(dropped.position);
+      }
+      std::erase_if(reach.dropped, squeezable);
+      std::copy_if(candidates.begin(), candidates.end(), std::back_inserter(retried),
+                   [&](const GoalCandidate& candidate) {
+                     return std::find(positions.begin(), positions.end(), candidate.position) !=
+                            positions.end();
+                   });
+    }
     Reach squeezed = GridFor(grid, options.paths.Squeezed(), robot);
-    ResolveOn(squeezed, candidates, options, state);
+    ResolveOn(squeezed, retried, options, state);
     for (Resolved& resolved : squeezed.goals) {
       resolved.goal.clearance_m = options.paths.squeeze_radius_m;
     }
-    if (reach.goals.empty()) {
-      if (!squeezed.goals.empty()) reach = std::move(squeezed);
+    reach.dropped.insert(reach.dropped.end(), squeezed.dropped.begin(), squeezed.dropped.end());
+    if (reach.goals.empty() && !squeezed.goals.empty()) {
+      // Nothing is reachable with the margin: the squeezed grid orders the goals and plans
+      // the path.
+      squeezed.dropped = std::move(reach.dropped);
+      reach = std::move(squeezed);
     } else {
       // Kept behind the goals reachable with the margin, so that the set of goals does not
-      // change with where the robot stands (a goal missing from a plan counts as seen to),
-      // and dropped no more.
-      for (Resolved& resolved : squeezed.goals) {
-        const bool wide = std::any_of(
-            reach.goals.begin(), reach.goals.end(),
-            [&](const Resolved& r) { return r.goal.requested == resolved.goal.requested; });
-        if (!wide) squeezed_only.push_back(resolved);
-      }
-      std::erase_if(reach.dropped, [&](const DroppedGoal& dropped) {
-        return squeezable(dropped) &&
-               std::any_of(squeezed_only.begin(), squeezed_only.end(),
-                           [&](const Resolved& r) { return r.goal.requested == dropped.position; });
-      });
+      // change with where the robot stands (a goal missing from a plan counts as seen to).
+      squeezed_only = std::move(squeezed.goals);
     }
   }
   Notify(on_stage_done, "reachability");
