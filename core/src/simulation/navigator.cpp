@@ -132,9 +132,10 @@ void Navigator::Replan(const PlanningGrid& map, const Pose2& pose) {
   if (!polyline && options_.planning.CanSqueeze()) {
     const PathPlanningOptions squeezed = options_.planning.Squeezed();
     if (!tight_) tight_.emplace(map, squeezed);
-    std::string squeezed_why;  // the wide grid's reason is the one to act on
+    std::string squeezed_why;
     polyline = PathOn(*tight_, squeezed, pose, squeezed_why);
     squeezing_ = polyline.has_value();
+    if (!squeezing_) why += "; squeezed: " + squeezed_why;
   }
   if (!polyline) {
     Fail(std::move(why));

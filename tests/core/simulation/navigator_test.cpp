@@ -47,6 +47,19 @@ TEST(NavigatorTest, ADoorNarrowerThanTheRobotFailsWithAReason) {
   ASSERT_EQ(outcome.status.state, NavigationState::kFailed);
   EXPECT_NE(outcome.status.reason.find("no path"), std::string::npos) << outcome.status.reason;
   EXPECT_LT(outcome.time_s, 1.0);
+
+  // With the squeeze tried too, the reason tells both clearances it failed with.
+  NavigatorOptions squeeze;
+  squeeze.planning.squeeze_radius_m = 0.2;
+  const Outcome squeezed =
+      Navigate(testing::TwoRoomPlan(0.3), {1.0, 1.0, 0.0}, {7.0, 3.0}, std::nullopt, squeeze);
+  ASSERT_EQ(squeezed.status.state, NavigationState::kFailed);
+  EXPECT_NE(squeezed.status.reason.find("inflated by 0.25 m"), std::string::npos)
+      << squeezed.status.reason;
+  EXPECT_NE(squeezed.status.reason.find("squeezed: no path to the goal on the robot's map "
+                                        "inflated by 0.2 m"),
+            std::string::npos)
+      << squeezed.status.reason;
 }
 
 // A 0.55 m door, about 0.45 m free on the map (cells the wall touches are occupied): shut
