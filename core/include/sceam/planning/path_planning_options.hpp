@@ -21,8 +21,9 @@ struct PathPlanningOptions {
   // clearance (move_base's last recovery, which gives up the safety margin, not the body):
   // speckled clutter and range noise on the robot's own map close passages the robot fits
   // through. 0 (or not below robot_radius_m): off, the default, as the robot's margin is
-  // its owner's to give up. At the simulator's 0.2 m body it gains about 30 area points on
-  // two cluttered SLAM maps for 3-5 times their path (sim/SIMULATOR.md).
+  // its owner's to give up. At the simulator's 0.2 m body it gains 20-30 area points on
+  // two cluttered SLAM maps for 2-4 times their path, and 3 points summed over 19 other
+  // plans for 8 % more path (sim/SIMULATOR.md).
   double squeeze_radius_m = 0.0;
 
   bool CanSqueeze() const { return squeeze_radius_m > 0.0 && squeeze_radius_m < robot_radius_m; }
