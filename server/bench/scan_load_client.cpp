@@ -200,8 +200,7 @@ int main(int argc, char** argv) {
   std::printf("%d-beam scans, %zu bytes of JSON each\n", options.beams, bodies.front().size());
   const std::string sessions = std::to_string(options.sessions);
   const std::string rate = std::to_string(static_cast<int>(options.rate_hz));
-  Stream(options, std::vector<std::string>(bodies.begin(), bodies.begin() + 50), 0)
-      .seconds;  // warm-up
+  Stream(options, std::vector<std::string>(bodies.begin(), bodies.begin() + 50), 0);  // warm-up
   Stream(options, bodies, 0).Print("POST scan, 1 session, unpaced");
   Stream(options, bodies, options.rate_hz)
       .Print(("POST scan, 1 session, paced " + rate + "/s").c_str());
