@@ -169,19 +169,17 @@ void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering
   Notify(on_stage_done, "planning_grid");
   ResolveOn(reach, candidates, options, state);
   std::vector<Resolved> squeezed_only;
-  // What a smaller clearance can change: no path, or no free cell outside the inflation.
-  auto squeezable = [](const DroppedGoal& dropped) {
-    return dropped.reason == GoalDropReason::kUnreachable ||
-           dropped.reason == GoalDropReason::kNoTraversableCell;
-  };
-  const bool any_squeezable =
-      !reach.robot_cell || std::any_of(reach.dropped.begin(), reach.dropped.end(), squeezable);
-  if (any_squeezable && options.paths.CanSqueeze()) {
-    // Only what a smaller margin can change is retried; the other drops stand.
-    std::vector<GoalCandidate> retried;
+  // Only what a smaller clearance can change is retried (no path, or no free cell outside
+  // the inflation; everything when the robot itself stands in it); the other drops stand.
+  std::vector<GoalCandidate> retried;
+  if (options.paths.CanSqueeze()) {
     if (!reach.robot_cell) {
       retried.assign(candidates.begin(), candidates.end());
     } else {
+      auto squeezable = [](const DroppedGoal& dropped) {
+        return dropped.reason == GoalDropReason::kUnreachable ||
+               dropped.reason == GoalDropReason::kNoTraversableCell;
+      };
       std::vector<Point2> positions;
       for (const DroppedGoal& dropped : reach.dropped) {
         if (squeezable(dropped)) positions.push_back(dropped.position);
@@ -193,6 +191,8 @@ void SequenceGoals(std::span<const GoalCandidate> candidates, const GoalOrdering
                             positions.end();
                    });
     }
+  }
+  if (!retried.empty()) {
     Reach squeezed = GridFor(grid, options.paths.Squeezed(), robot);
     ResolveOn(squeezed, retried, options, state);
     for (Resolved& resolved : squeezed.goals) {
