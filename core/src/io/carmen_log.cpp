@@ -141,8 +141,9 @@ class Parser {
     const auto n = static_cast<std::size_t>(count);
     const double remissions = reader.Number(9 + n);
     if (reader.error()) return;
+    // Compared as doubles: a count too large for size_t must fail here, not in the cast.
     if (remissions < 0.0 || remissions != std::floor(remissions) ||
-        fields.size() != 9 + n + 1 + static_cast<std::size_t>(remissions) + 14) {
+        static_cast<double>(fields.size()) != count + remissions + 24.0) {
       reader.Fail("ROBOTLASER1: expected " + std::to_string(24 + n) +
                   " + num_remissions fields, found " + std::to_string(fields.size()));
       return;

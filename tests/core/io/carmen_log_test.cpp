@@ -91,6 +91,20 @@ TEST_F(CarmenLogTest, ParsesRobotLaser) {
   EXPECT_DOUBLE_EQ(scan.logger_stamp_s, 7.6);
 }
 
+TEST_F(CarmenLogTest, RejectsARemissionCountNoLineCouldHold) {
+  // Counts beyond size_t once reached a float-to-integer cast (undefined behaviour).
+  for (const char* remissions : {"1e30", "1e300", "-1", "2.5"}) {
+    SCOPED_TRACE(remissions);
+    const CarmenLog log =
+        ParseCarmenLog(std::string("ROBOTLASER1 0 -1.5 3.14 0.01 30 0.01 0 1 1.0 ") + remissions +
+                       " 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n");
+    EXPECT_TRUE(log.scans.empty());
+    ASSERT_EQ(log.errors.size(), 1u);
+    EXPECT_NE(log.errors[0].message.find("num_remissions"), std::string::npos)
+        << log.errors[0].message;
+  }
+}
+
 TEST_F(CarmenLogTest, ReportsBadLinesAndKeepsTheRest) {
   const std::string good = Flaser("1 2 3", 3, "0 0 0", "1");
   const CarmenLog log = ParseCarmenLog(good +
