@@ -285,10 +285,11 @@ components:
           minimum: 0
           maximum: 100
           description: >-
-            A frontier goal that closed with unknown space still beside it (its cells
-            turned occupied: a wall's face that grazing beams wore open and a head-on
-            beam shut) keeps frontiers this near it out of every later plan, since it
-            opens again as the robot drives off. 0 turns it off.
+            A frontier goal that went from the map (seen through, or closed: a wall's
+            face that grazing beams wore open and a head-on beam shut) while the robot
+            could still drive to it keeps frontiers this near it out of every later
+            plan: what comes back there is worn open again as the robot drives off, and
+            going back shuts it again. 0 turns it off.
     CellThresholds:
       type: object
       additionalProperties: false

@@ -9,22 +9,32 @@
 namespace sceam {
 namespace {
 
-bool UnknownBeside(const PlanningGrid& grid, const GridCoord& cell) {
+// Whether the robot's open space still reaches the cell or one beside it: a cell that
+// turned occupied shuts only itself.
+bool ReachedBeside(const std::vector<std::uint8_t>& reached, const PlanningGrid& grid,
+                   const GridCoord& cell) {
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
-      if (CellThresholds::IsUnknown(grid.At({cell.x + dx, cell.y + dy}))) return true;
+      const GridCoord next{cell.x + dx, cell.y + dy};
+      if (grid.Contains(next) && reached[grid.Index(next)]) return true;
     }
   }
   return false;
 }
 
-// A frontier goal of the last plan with no frontier cell near it now either was seen
-// through (its unknown cells became known) or closed: its cells turned occupied with the
-// unknown still beside them. The second is a wall's face that grazing beams wore open and
-// a head-on beam shut (OccupancyGridOptions::hit_log_odds against miss_log_odds): it
-// opens again as the robot drives off, and going back shuts it again, for ever.
-void RecordClosedFrontiers(const std::vector<Frontier>& frontiers, const PlanningGrid& grid,
-                           double radius_m, StrategyState& state) {
+// A frontier goal of the last plan with no frontier cell within radius_m now was seen
+// through or closed. Seen through, it does not come back: no open cell there has unknown
+// beside it, and a cell once seen is never unknown again (save one walled in by cells
+// neither open nor occupied, which clutter in a SLAM image leaves). What comes back is a
+// closed one: a wall's face that grazing beams wore open and a head-on beam shut
+// (OccupancyGridOptions::hit_log_odds against miss_log_odds), which opens again as the
+// robot drives off, and going back shuts it again, for ever. Whether the goal's own cell
+// still has unknown beside it does not tell the two apart: the face a metre along does.
+// A goal the robot's open space no longer reaches is not recorded: cut off, it was
+// neither seen nor closed.
+void RecordGoneFrontiers(const std::vector<Frontier>& frontiers,
+                         const std::vector<std::uint8_t>& reached, const PlanningGrid& grid,
+                         double radius_m, StrategyState& state) {
   if (radius_m <= 0.0) return;
   for (const Point2& goal : state.frontier_goals) {
     const bool still_open = std::any_of(frontiers.begin(), frontiers.end(), [&](const Frontier& f) {
@@ -32,7 +42,7 @@ void RecordClosedFrontiers(const std::vector<Frontier>& frontiers, const Plannin
         return (grid.CellCenter(cell) - goal).squaredNorm() <= radius_m * radius_m;
       });
     });
-    if (!still_open && UnknownBeside(grid, grid.CellAt(goal)) &&
+    if (!still_open && ReachedBeside(reached, grid, grid.CellAt(goal)) &&
         !state.ClosedNear(goal, 0.5 * radius_m)) {
       state.closed_frontiers.push_back(goal);
     }
@@ -53,7 +63,7 @@ Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyS
   Plan plan;
   WavefrontFrontierDetector detector(frontier_.detection);
   const std::vector<Frontier> frontiers = detector.Detect(view.grid, robot.Translation());
-  RecordClosedFrontiers(frontiers, view.grid, frontier_.reopened_radius_m, state);
+  RecordGoneFrontiers(frontiers, detector.reached(), view.grid, frontier_.reopened_radius_m, state);
   std::vector<GoalCandidate> candidates;
   std::size_t stood_at = 0;
   std::size_t reopened = 0;

@@ -97,13 +97,40 @@ TEST_F(FrontierStrategyTest, AFrontierThatClosedBesideTheUnknownAndOpenedAgainIs
   EXPECT_TRUE(NearCrate(Decide(off).goals[0].position));
 }
 
-TEST_F(FrontierStrategyTest, AFrontierSeenThroughIsNotRecordedAsClosed) {
+// Seen through, then worn back into the unknown band by grazing beams: the frontiers come
+// back where the robot has looked already.
+TEST_F(FrontierStrategyTest, AFrontierSeenThroughThatOpenedAgainIsNotAGoal) {
   ASSERT_EQ(Decide(FrontierStrategyOptions::NearestFrontier()).goals.size(), 2u);
+  const std::vector<std::int8_t> unseen = grid_.values;
   grid_ = RasterizeFloorPlan(plan_, 0.05);  // the crate's corner and the hall's end seen
   const Plan seen = Decide(FrontierStrategyOptions::NearestFrontier());
   EXPECT_TRUE(seen.done);
-  EXPECT_TRUE(state_.closed_frontiers.empty());
+  EXPECT_EQ(state_.closed_frontiers.size(), 2u);
   EXPECT_TRUE(state_.frontier_goals.empty());
+  grid_.values = unseen;
+  const Plan again = Decide(FrontierStrategyOptions::NearestFrontier());
+  EXPECT_TRUE(again.done);
+  EXPECT_EQ(again.reason,
+            "no frontier reachable from the robot is left (2 more that closed and opened again)");
+}
+
+// A wall across the hall cuts its end off: that frontier was neither seen nor closed.
+TEST_F(FrontierStrategyTest, AFrontierCutOffFromTheRobotIsAGoalAgainOnceTheWayOpens) {
+  ASSERT_EQ(Decide(FrontierStrategyOptions::NearestFrontier()).goals.size(), 2u);
+  const std::vector<std::int8_t> open = grid_.values;
+  for (int y = 0; y < grid_.height; ++y) {
+    for (int x = grid_.CellAt({4.0, 0}).x; x <= grid_.CellAt({4.1, 0}).x; ++x) {
+      grid_.values[grid_.Index({x, y})] = kOccupiedCell;
+    }
+  }
+  const Plan cut = Decide(FrontierStrategyOptions::NearestFrontier());
+  ASSERT_EQ(cut.goals.size(), 1u);
+  EXPECT_TRUE(NearCrate(cut.goals[0].position));
+  EXPECT_TRUE(state_.closed_frontiers.empty());
+  grid_.values = open;
+  const Plan reopened = Decide(FrontierStrategyOptions::NearestFrontier());
+  ASSERT_EQ(reopened.goals.size(), 2u);
+  EXPECT_GT(reopened.goals[1].position.x(), 6.0);
 }
 
 TEST_F(FrontierStrategyTest, InformationGreedyGoesToTheWidestFrontier) {

@@ -17,8 +17,8 @@ struct FrontierStrategyOptions {
   double potential_scale = 1e-3;  // per metre of path
   double gain_scale = 1.0;        // per metre of frontier
   FrontierGoalCell goal_cell = FrontierGoalCell::kClosest;
-  // A frontier goal that closed with unknown space beside it (see RecordClosedFrontiers)
-  // keeps frontiers this near it out of every later plan. 0: off.
+  // A frontier goal that went (seen or closed) where the robot can still drive (see
+  // RecordGoneFrontiers) keeps frontiers this near it out of every later plan. 0: off.
   double reopened_radius_m = 1.0;
 
   // The method's baselines: cost = alpha · path length − (1 − alpha) · frontier size.

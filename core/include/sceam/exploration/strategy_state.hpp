@@ -23,8 +23,8 @@ struct StrategyState {
   std::vector<Point2> failed_goals;
   // Goals reported reached: SCEAM counts them as visited, like trajectory nodes.
   std::vector<Point2> reached_goals;
-  // The last frontier plan's goals, and where one of them closed with unknown space still
-  // beside it (its cells turned occupied, not seen through): FrontierStrategy.
+  // The last frontier plan's goals, and where one of them went (seen or closed) while the
+  // robot could still drive there: FrontierStrategy.
   std::vector<Point2> frontier_goals;
   std::vector<Point2> closed_frontiers;
   // The last plan's goals, so that the next plan can keep their ids.
