@@ -23,15 +23,15 @@ bool ReachedBeside(const std::vector<std::uint8_t>& reached, const PlanningGrid&
 }
 
 // A frontier goal of the last plan with no frontier cell within radius_m now was seen
-// through or closed. Seen through, it does not come back: no open cell there has unknown
-// beside it, and a cell once seen is never unknown again (save one walled in by cells
-// neither open nor occupied, which clutter in a SLAM image leaves). What comes back is a
-// closed one: a wall's face that grazing beams wore open and a head-on beam shut
+// through or closed. Since a cell once seen is never unknown again, a frontier comes back
+// there only where a cell beside the unknown that was not open turns open again: a
+// wall's face that grazing beams wore open and a head-on beam shut
 // (OccupancyGridOptions::hit_log_odds against miss_log_odds), which opens again as the
-// robot drives off, and going back shuts it again, for ever. Whether the goal's own cell
-// still has unknown beside it does not tell the two apart: the face a metre along does.
-// A goal the robot's open space no longer reaches is not recorded: cut off, it was
-// neither seen nor closed.
+// robot drives off, and going back shuts it again, for ever. (Clutter in a SLAM image
+// can do the same with unknown space behind it: lab_b loses area to this rule.) Whether
+// the goal's own cell has unknown beside it does not tell a face from a view: the face a
+// metre along has. A goal the robot's open space no longer reaches is not recorded: cut
+// off, it was neither seen nor closed.
 void RecordGoneFrontiers(const std::vector<Frontier>& frontiers,
                          const std::vector<std::uint8_t>& reached, const PlanningGrid& grid,
                          double radius_m, StrategyState& state) {

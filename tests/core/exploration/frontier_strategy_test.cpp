@@ -97,8 +97,8 @@ TEST_F(FrontierStrategyTest, AFrontierThatClosedBesideTheUnknownAndOpenedAgainIs
   EXPECT_TRUE(NearCrate(Decide(off).goals[0].position));
 }
 
-// Seen through, then worn back into the unknown band by grazing beams: the frontiers come
-// back where the robot has looked already.
+// Gone with no unknown beside the goals' cells, then open again where they were (the first
+// map back, as a worn face opens again): the robot has looked there already.
 TEST_F(FrontierStrategyTest, AFrontierSeenThroughThatOpenedAgainIsNotAGoal) {
   ASSERT_EQ(Decide(FrontierStrategyOptions::NearestFrontier()).goals.size(), 2u);
   const std::vector<std::int8_t> unseen = grid_.values;
