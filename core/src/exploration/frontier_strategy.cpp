@@ -58,50 +58,64 @@ FrontierStrategyOptions FrontierStrategyOptions::Hybrid(double alpha) {
   return options;
 }
 
-Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyState& state,
-                              const StageCallback& on_stage_done) const {
-  Plan plan;
-  WavefrontFrontierDetector detector(frontier_.detection);
+FrontierGoals FindFrontierGoals(const FrontierStrategyOptions& options,
+                                const GoalPlanningOptions& goals, const MapView& view,
+                                const Pose2& robot, StrategyState& state, Plan& plan) {
+  FrontierGoals found;
+  WavefrontFrontierDetector detector(options.detection);
   const std::vector<Frontier> frontiers = detector.Detect(view.grid, robot.Translation());
-  RecordGoneFrontiers(frontiers, detector.reached(), view.grid, frontier_.reopened_radius_m, state);
-  std::vector<GoalCandidate> candidates;
-  std::size_t stood_at = 0;
-  std::size_t reopened = 0;
+  RecordGoneFrontiers(frontiers, detector.reached(), view.grid, options.reopened_radius_m, state);
   for (const Frontier& frontier : frontiers) {
     const GridCoord cell =
-        frontier_.goal_cell == FrontierGoalCell::kClosest ? frontier.closest : frontier.middle;
+        options.goal_cell == FrontierGoalCell::kClosest ? frontier.closest : frontier.middle;
     const Point2 position = view.grid.CellCenter(cell);
     // The robot stood there and the frontier stayed (unknown cells no beam can reach from
     // there, a ray shadow): going back cannot clear it either.
-    if (state.WasReachedNear(position, goals_.blacklist_radius_m)) {
+    if (state.WasReachedNear(position, goals.blacklist_radius_m)) {
       plan.dropped.push_back({position, GoalDropReason::kBlacklisted});
-      ++stood_at;
+      ++found.stood_at;
       continue;
     }
-    if (state.ClosedNear(position, frontier_.reopened_radius_m)) {
+    if (state.ClosedNear(position, options.reopened_radius_m)) {
       plan.dropped.push_back({position, GoalDropReason::kBlacklisted});
-      ++reopened;
+      ++found.reopened;
       continue;
     }
     GoalCandidate candidate{position, 0.0, frontier.size_m};
     const Point2 closest = view.grid.CellCenter(frontier.closest);
-    if (cell != frontier.closest && !state.WasReachedNear(closest, goals_.blacklist_radius_m)) {
+    if (cell != frontier.closest && !state.WasReachedNear(closest, goals.blacklist_radius_m)) {
       candidate.fallback = closest;
     }
-    candidates.push_back(candidate);
-    plan.candidates.push_back(position);
+    found.candidates.push_back(candidate);
+  }
+  return found;
+}
+
+void RememberFrontierGoals(const Plan& plan, StrategyState& state) {
+  state.frontier_goals.clear();
+  for (const PlannedGoal& goal : plan.goals) {
+    if (goal.kind == GoalKind::kFrontier) state.frontier_goals.push_back(goal.position);
+  }
+}
+
+Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyState& state,
+                              const StageCallback& on_stage_done) const {
+  Plan plan;
+  const FrontierGoals found = FindFrontierGoals(frontier_, goals_, view, robot, state, plan);
+  for (const GoalCandidate& candidate : found.candidates) {
+    plan.candidates.push_back(candidate.position);
   }
   plan.remaining = plan.candidates;
   if (on_stage_done) on_stage_done("frontiers");
-  if (candidates.empty()) {
+  if (found.candidates.empty()) {
     plan.status = PlanStatus::kExplored;
     plan.done = true;
     plan.reason = "no frontier reachable from the robot is left";
-    if (stood_at > 0) {
-      plan.reason += " (" + std::to_string(stood_at) + " more where the robot stood already)";
+    if (found.stood_at > 0) {
+      plan.reason += " (" + std::to_string(found.stood_at) + " more where the robot stood already)";
     }
-    if (reopened > 0) {
-      plan.reason += " (" + std::to_string(reopened) + " more that closed and opened again)";
+    if (found.reopened > 0) {
+      plan.reason += " (" + std::to_string(found.reopened) + " more that closed and opened again)";
     }
     state.frontier_goals.clear();
     state.AssignIds(plan.goals, goals_.id_match_radius_m);
@@ -110,9 +124,8 @@ Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyS
   const GoalOrdering ordering{.kind = GoalOrdering::Kind::kLowestCost,
                               .distance_weight = frontier_.potential_scale,
                               .gain_weight = frontier_.gain_scale};
-  SequenceGoals(candidates, ordering, view.grid, robot, goals_, state, plan, on_stage_done);
-  state.frontier_goals.clear();
-  for (const PlannedGoal& goal : plan.goals) state.frontier_goals.push_back(goal.position);
+  SequenceGoals(found.candidates, ordering, view.grid, robot, goals_, state, plan, on_stage_done);
+  RememberFrontierGoals(plan, state);
   return plan;
 }
 

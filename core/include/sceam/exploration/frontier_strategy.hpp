@@ -1,6 +1,7 @@
 #pragma once
 
 #include "sceam/exploration/goal_planning_options.hpp"
+#include "sceam/exploration/goal_sequencer.hpp"
 #include "sceam/exploration/strategy.hpp"
 #include "sceam/frontier/frontier.hpp"
 
@@ -26,6 +27,21 @@ struct FrontierStrategyOptions {
   static FrontierStrategyOptions NearestFrontier() { return Hybrid(1.0); }
   static FrontierStrategyOptions InformationGreedy() { return Hybrid(0.0); }
 };
+
+// The frontiers reachable from the robot as goals (the cell `goal_cell` says, falling back
+// to the one nearest the robot), without those where the robot stood or where a goal went
+// (counted); records the last plan's frontier goals that went (RecordGoneFrontiers).
+// Drops go to `plan`.
+struct FrontierGoals {
+  std::vector<GoalCandidate> candidates;
+  std::size_t stood_at = 0;
+  std::size_t reopened = 0;
+};
+FrontierGoals FindFrontierGoals(const FrontierStrategyOptions& options,
+                                const GoalPlanningOptions& goals, const MapView& view,
+                                const Pose2& robot, StrategyState& state, Plan& plan);
+// Keeps the plan's frontier goals for the next plan's RecordGoneFrontiers.
+void RememberFrontierGoals(const Plan& plan, StrategyState& state);
 
 // Frontier exploration as explore_lite scores it (Hörner 2016, after Yamauchi 1997):
 // wavefront frontier detection from the robot, each frontier's goal cell scored by
