@@ -183,6 +183,16 @@ components:
           properties:
             frontiers: {type: boolean}
             frontier: {$ref: '#/components/schemas/FrontierOptions'}
+            left_behind_radius_m:
+              type: number
+              minimum: 0
+              maximum: 100
+              description: >-
+                With `frontiers` on, while viewpoints are left: the reachable frontiers
+                this near the robot or a goal it reached, and farther than this from every
+                viewpoint left, join the viewpoints' tour as goals of kind `frontier`, so
+                that the robot clears a room's corners while it is near, not at the end.
+                0 turns it off.
         isceam:
           type: object
           additionalProperties: false
@@ -814,8 +824,9 @@ components:
           enum: [viewpoint, frontier]
           description: >-
             A viewpoint (SCEAM, iSCEAM) is a spot to stand and scan from; a frontier is a
-            spot to look past the known map from (the frontier strategies, and SCEAM's
-            completion once no viewpoint is left).
+            spot to look past the known map from (the frontier strategies, SCEAM's
+            completion once no viewpoint is left, and the corners SCEAM clears on its way,
+            exploration.completion.left_behind_radius_m).
         clearance_m:
           type: [number, 'null']
           minimum: 0

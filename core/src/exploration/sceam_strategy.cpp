@@ -1,5 +1,6 @@
 #include "sceam/exploration/sceam_strategy.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -30,6 +31,36 @@ void CompleteWithFrontiers(const MapView& view, const Pose2& robot,
   plan = std::move(frontier_plan);
 }
 
+bool WithinOf(const Point2& point, std::span<const Point2> others, double radius_m) {
+  return std::any_of(others.begin(), others.end(), [&](const Point2& other) {
+    return (other - point).squaredNorm() <= radius_m * radius_m;
+  });
+}
+
+// Appends to `goals` the frontiers the viewpoints' tour would leave behind: those near
+// the robot or near a goal it reached (corners of rooms it stood in) and far from every
+// viewpoint left (whose view will not clear them). The completion would drive back to
+// them once the viewpoints are done, from wherever the tour ended.
+void AddLeftBehindFrontiers(const MapView& view, const Pose2& robot,
+                            const ViewpointPlanning& options, StrategyState& state,
+                            std::span<const Point2> viewpoints_left,
+                            std::vector<GoalCandidate>& goals) {
+  const double radius_m = options.completion.left_behind_radius_m;
+  // Frontiers the robot stood at or saw go are dropped here as in any frontier plan; the
+  // viewpoint plan does not list them.
+  Plan frontier_drops;
+  const FrontierGoals found = FindFrontierGoals(options.completion.frontier, options.goals, view,
+                                                robot, state, frontier_drops);
+  const Point2 at = robot.Translation();
+  for (const GoalCandidate& candidate : found.candidates) {
+    const bool behind = (candidate.position - at).squaredNorm() <= radius_m * radius_m ||
+                        WithinOf(candidate.position, state.reached_goals, radius_m);
+    if (behind && !WithinOf(candidate.position, viewpoints_left, radius_m)) {
+      goals.push_back(candidate);
+    }
+  }
+}
+
 }  // namespace
 
 void PlanRemainingViewpoints(std::span<const Point2> candidates, std::span<const double> scores,
@@ -56,8 +87,12 @@ void PlanRemainingViewpoints(std::span<const Point2> candidates, std::span<const
                   outcome.search_radius_m, options.memory.min_search_radius_m);
     plan.reason = candidates.empty() ? "no viewpoints in the map" : reason;
   } else {
+    const bool left_behind =
+        options.completion.frontiers && options.completion.left_behind_radius_m > 0.0;
+    if (left_behind) AddLeftBehindFrontiers(view, robot, options, state, plan.remaining, remaining);
     SequenceGoals(remaining, GoalOrdering{}, view.grid, robot, options.goals, state, plan,
                   on_stage_done);
+    if (left_behind) RememberFrontierGoals(plan, state);
   }
   const bool out_of_viewpoints = plan.done && plan.status != PlanStatus::kRobotBlocked;
   if (out_of_viewpoints && options.completion.frontiers) {

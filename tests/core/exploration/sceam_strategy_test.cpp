@@ -154,6 +154,58 @@ TEST_F(SceamStrategyTest, OrdersTheGoalsFromTheRobot) {
   EXPECT_EQ(plan.order_method, OrderMethod::kHeldKarp);
 }
 
+// Unknown cells in the corner x, y in [x0, x0 + 1] x [y0, y0 + 1]: the polygon map still
+// shows the whole room, the grid has a frontier there.
+void HideCorner(PlanningGrid& grid, double x0, double y0) {
+  for (int y = 0; y < grid.height; ++y) {
+    for (int x = 0; x < grid.width; ++x) {
+      const Point2 center = grid.CellCenter({x, y});
+      if (center.x() > x0 && center.x() < x0 + 1 && center.y() > y0 && center.y() < y0 + 1) {
+        grid.values[grid.Index({x, y})] = kUnknownCell;
+      }
+    }
+  }
+}
+
+TEST_F(SceamStrategyTest, AFrontierLeftBehindInAVisitedRoomJoinsTheTour) {
+  HideCorner(grid_, 0.0, 7.0);   // room A, beside the goal the robot reached
+  HideCorner(grid_, 15.2, 0.0);  // room B, near no goal reached: its viewpoint will show it
+  state_.ReportReached(Point2{2, 5});
+  const std::vector<Point2> nodes = testing::NodesAlong({1, 4}, {6, 4});
+  CompletionOptions completion;
+  completion.left_behind_radius_m = 3.0;
+  const Plan plan = Decide(nodes, Pose2{2, 5, 0}, {}, completion);
+  ASSERT_EQ(plan.goals.size(), 2u);
+  // Room A's corner first, 2 m away, then room B: not room B and back.
+  EXPECT_EQ(plan.goals[0].kind, GoalKind::kFrontier);
+  EXPECT_LT((plan.goals[0].position - Point2(1, 7)).norm(), 0.8) << plan.goals[0].position;
+  EXPECT_DOUBLE_EQ(plan.goals[0].arrival_radius_m, GoalCandidate{}.arrival_radius_m);
+  EXPECT_EQ(plan.goals[1].kind, GoalKind::kViewpoint);
+  EXPECT_GT(plan.goals[1].position.x(), 8.2);
+  // Remembered like a frontier plan's goals, so that one that goes is recorded.
+  ASSERT_EQ(state_.frontier_goals.size(), 1u);
+  EXPECT_EQ(state_.frontier_goals[0], plan.goals[0].position);
+
+  // Off, the corner waits for the completion, after room B.
+  StrategyState fresh;
+  fresh.ReportReached(Point2{2, 5});
+  state_ = fresh;
+  const Plan without = Decide(nodes, Pose2{2, 5, 0});
+  ASSERT_EQ(without.goals.size(), 1u);
+  EXPECT_EQ(without.goals[0].kind, GoalKind::kViewpoint);
+  EXPECT_TRUE(state_.frontier_goals.empty());
+}
+
+TEST_F(SceamStrategyTest, AFrontierNearAViewpointLeftIsLeftToThatViewpoint) {
+  HideCorner(grid_, 10.5, 5.0);  // beside the robot, and 2 m from room B's viewpoint
+  CompletionOptions completion;
+  completion.left_behind_radius_m = 3.0;
+  const Plan plan = Decide(testing::NodesAlong({1, 4}, {6, 4}), Pose2{9.5, 6.5, 0}, {}, completion);
+  ASSERT_EQ(plan.goals.size(), 1u);
+  EXPECT_EQ(plan.goals[0].kind, GoalKind::kViewpoint);
+  EXPECT_GT(plan.goals[0].position.x(), 8.2);
+}
+
 TEST(SceamMemoryTest, RadiusDecaysUntilACandidateRemains) {
   const std::vector<Point2> candidates{{0, 0}, {3, 0}};
   const std::vector<Point2> nodes{{1.5, 0}};

@@ -17,6 +17,10 @@ namespace sceam {
 struct CompletionOptions {
   bool frontiers = true;
   FrontierStrategyOptions frontier = NearestMiddleFrontier();
+  // While viewpoints are left, the frontiers this near the robot or a goal it reached, and
+  // farther than this from every viewpoint left, join the viewpoints' tour: otherwise the
+  // robot drives back to those corners at the end. 0: off.
+  double left_behind_radius_m = 0.0;
 
   static FrontierStrategyOptions NearestMiddleFrontier() {
     FrontierStrategyOptions options = FrontierStrategyOptions::NearestFrontier();

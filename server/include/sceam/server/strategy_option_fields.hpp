@@ -83,6 +83,7 @@ template <typename V>
 void VisitFields(V& v, CompletionOptions& o) {
   v.Boolean("frontiers", o.frontiers);
   v.Object("frontier", o.frontier);
+  v.Number("left_behind_radius_m", o.left_behind_radius_m, {0.0, 100.0});
 }
 
 template <typename V>
