@@ -28,15 +28,14 @@ struct FrontierStrategyOptions {
   static FrontierStrategyOptions InformationGreedy() { return Hybrid(0.0); }
 };
 
-// The frontiers reachable from the robot as goals (the cell `goal_cell` says, falling back
-// to the one nearest the robot), without those where the robot stood or where a goal went
-// (counted); records the last plan's frontier goals that went (RecordGoneFrontiers).
-// Drops go to `plan`.
 struct FrontierGoals {
   std::vector<GoalCandidate> candidates;
-  std::size_t stood_at = 0;
-  std::size_t reopened = 0;
+  std::size_t stood_at = 0;  // left out: the robot stood there and the frontier stayed
+  std::size_t reopened = 0;  // left out: a frontier goal went there before
 };
+// The frontiers of the robot's open space as goal candidates (at the cell `goal_cell`
+// says, falling back to the one nearest the robot), after recording which of the last
+// plan's frontier goals went (RecordGoneFrontiers). The ones left out go to plan.dropped.
 FrontierGoals FindFrontierGoals(const FrontierStrategyOptions& options,
                                 const GoalPlanningOptions& goals, const MapView& view,
                                 const Pose2& robot, StrategyState& state, Plan& plan);
