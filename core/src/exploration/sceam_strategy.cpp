@@ -54,7 +54,7 @@ void AddLeftBehindFrontiers(const MapView& view, const Pose2& robot,
   const Point2 at = robot.Translation();
   for (const GoalCandidate& candidate : found.candidates) {
     const bool behind = (candidate.position - at).squaredNorm() <= radius_m * radius_m ||
-                        WithinOf(candidate.position, state.reached_goals, radius_m);
+                        state.WasReachedNear(candidate.position, radius_m);
     if (behind && !WithinOf(candidate.position, viewpoints_left, radius_m)) {
       goals.push_back(candidate);
     }
