@@ -1,17 +1,6 @@
 #include "sceam/exploration/sceam_memory.hpp"
 
-#include <algorithm>
-
 namespace sceam {
-namespace {
-
-bool Visited(const Point2& candidate, std::span<const Point2> nodes, double radius_m) {
-  return std::any_of(nodes.begin(), nodes.end(), [&](const Point2& node) {
-    return (node - candidate).squaredNorm() <= radius_m * radius_m;
-  });
-}
-
-}  // namespace
 
 MemoryOutcome ApplySceamMemory(std::span<const Point2> candidates,
                                std::span<const Point2> trajectory_nodes,
@@ -27,8 +16,8 @@ MemoryOutcome ApplySceamMemory(std::span<const Point2> candidates,
   for (;;) {
     outcome.remaining.clear();
     for (std::size_t i = 0; i < candidates.size(); ++i) {
-      if (!Visited(candidates[i], trajectory_nodes, radius) &&
-          !Visited(candidates[i], state.reached_goals, radius)) {
+      if (!AnyWithin(trajectory_nodes, candidates[i], radius) &&
+          !AnyWithin(state.reached_goals, candidates[i], radius)) {
         outcome.remaining.push_back(i);
       }
     }

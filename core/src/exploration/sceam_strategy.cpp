@@ -1,6 +1,5 @@
 #include "sceam/exploration/sceam_strategy.hpp"
 
-#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <utility>
@@ -31,12 +30,6 @@ void CompleteWithFrontiers(const MapView& view, const Pose2& robot,
   plan = std::move(frontier_plan);
 }
 
-bool WithinOf(const Point2& point, std::span<const Point2> others, double radius_m) {
-  return std::any_of(others.begin(), others.end(), [&](const Point2& other) {
-    return (other - point).squaredNorm() <= radius_m * radius_m;
-  });
-}
-
 // Appends to `goals` the frontiers the viewpoints' tour would leave behind: those near
 // the robot or near a goal it reached (corners of rooms it stood in) and far from every
 // viewpoint left (whose view will not clear them). The completion would drive back to
@@ -55,7 +48,7 @@ void AddLeftBehindFrontiers(const MapView& view, const Pose2& robot,
   for (const GoalCandidate& candidate : found.candidates) {
     const bool behind = (candidate.position - at).squaredNorm() <= radius_m * radius_m ||
                         state.WasReachedNear(candidate.position, radius_m);
-    if (behind && !WithinOf(candidate.position, viewpoints_left, radius_m)) {
+    if (behind && !AnyWithin(viewpoints_left, candidate.position, radius_m)) {
       goals.push_back(candidate);
     }
   }

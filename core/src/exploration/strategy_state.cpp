@@ -12,12 +12,6 @@ const IssuedGoal* FindIssued(const std::vector<IssuedGoal>& issued, std::uint64_
   return it == issued.end() ? nullptr : &*it;
 }
 
-bool AnyWithin(const std::vector<Point2>& points, const Point2& point, double radius_m) {
-  return std::any_of(points.begin(), points.end(), [&](const Point2& other) {
-    return (other - point).squaredNorm() <= radius_m * radius_m;
-  });
-}
-
 }  // namespace
 
 bool StrategyState::ReportFailed(std::uint64_t id) {

@@ -5,6 +5,12 @@
 
 namespace sceam {
 
+bool AnyWithin(std::span<const Point2> points, const Point2& point, double radius_m) {
+  return std::any_of(points.begin(), points.end(), [&](const Point2& other) {
+    return (other - point).squaredNorm() <= radius_m * radius_m;
+  });
+}
+
 double SignedArea(const Ring& ring) {
   double twice_area = 0.0;
   for (std::size_t i = 0; i < ring.size(); ++i) {

@@ -6,6 +6,7 @@
 // A floor plan may have several disjoint parts, so most functions take a MultiPolygon.
 
 #include <Eigen/Core>
+#include <span>
 #include <vector>
 
 namespace sceam {
@@ -19,6 +20,9 @@ struct Polygon {
 };
 
 using MultiPolygon = std::vector<Polygon>;
+
+// Whether any of `points` lies within radius_m of `point` (the boundary counts).
+bool AnyWithin(std::span<const Point2> points, const Point2& point, double radius_m);
 
 struct BoundingBox {
   Point2 min{0.0, 0.0};
