@@ -60,7 +60,8 @@ FrontierStrategyOptions FrontierStrategyOptions::Hybrid(double alpha) {
 
 FrontierGoals FindFrontierGoals(const FrontierStrategyOptions& options,
                                 const GoalPlanningOptions& goals, const MapView& view,
-                                const Pose2& robot, StrategyState& state, Plan& plan) {
+                                const Pose2& robot, StrategyState& state,
+                                std::vector<DroppedGoal>& dropped) {
   FrontierGoals found;
   WavefrontFrontierDetector detector(options.detection);
   const std::vector<Frontier> frontiers = detector.Detect(view.grid, robot.Translation());
@@ -72,12 +73,12 @@ FrontierGoals FindFrontierGoals(const FrontierStrategyOptions& options,
     // The robot stood there and the frontier stayed (unknown cells no beam can reach from
     // there, a ray shadow): going back cannot clear it either.
     if (state.WasReachedNear(position, goals.blacklist_radius_m)) {
-      plan.dropped.push_back({position, GoalDropReason::kBlacklisted});
+      dropped.push_back({position, GoalDropReason::kBlacklisted});
       ++found.stood_at;
       continue;
     }
     if (state.ClosedNear(position, options.reopened_radius_m)) {
-      plan.dropped.push_back({position, GoalDropReason::kBlacklisted});
+      dropped.push_back({position, GoalDropReason::kBlacklisted});
       ++found.reopened;
       continue;
     }
@@ -101,7 +102,8 @@ void RememberFrontierGoals(const Plan& plan, StrategyState& state) {
 Plan FrontierStrategy::Decide(const MapView& view, const Pose2& robot, StrategyState& state,
                               const StageCallback& on_stage_done) const {
   Plan plan;
-  const FrontierGoals found = FindFrontierGoals(frontier_, goals_, view, robot, state, plan);
+  const FrontierGoals found =
+      FindFrontierGoals(frontier_, goals_, view, robot, state, plan.dropped);
   for (const GoalCandidate& candidate : found.candidates) {
     plan.candidates.push_back(candidate.position);
   }

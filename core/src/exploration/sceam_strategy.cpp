@@ -41,9 +41,9 @@ void AddLeftBehindFrontiers(const MapView& view, const Pose2& robot,
   const double radius_m = options.completion.left_behind_radius_m;
   // Frontiers the robot stood at or saw go are dropped here as in any frontier plan; the
   // viewpoint plan does not list them.
-  Plan frontier_drops;
-  const FrontierGoals found = FindFrontierGoals(options.completion.frontier, options.goals, view,
-                                                robot, state, frontier_drops);
+  std::vector<DroppedGoal> not_listed;
+  const FrontierGoals found =
+      FindFrontierGoals(options.completion.frontier, options.goals, view, robot, state, not_listed);
   const Point2 at = robot.Translation();
   for (const GoalCandidate& candidate : found.candidates) {
     const bool behind = (candidate.position - at).squaredNorm() <= radius_m * radius_m ||

@@ -35,10 +35,11 @@ struct FrontierGoals {
 };
 // The frontiers of the robot's open space as goal candidates (at the cell `goal_cell`
 // says, falling back to the one nearest the robot), after recording which of the last
-// plan's frontier goals went (RecordGoneFrontiers). The ones left out go to plan.dropped.
+// plan's frontier goals went (RecordGoneFrontiers). The ones left out go to `dropped`.
 FrontierGoals FindFrontierGoals(const FrontierStrategyOptions& options,
                                 const GoalPlanningOptions& goals, const MapView& view,
-                                const Pose2& robot, StrategyState& state, Plan& plan);
+                                const Pose2& robot, StrategyState& state,
+                                std::vector<DroppedGoal>& dropped);
 // Keeps the plan's frontier goals for the next plan's RecordGoneFrontiers.
 void RememberFrontierGoals(const Plan& plan, StrategyState& state);
 
