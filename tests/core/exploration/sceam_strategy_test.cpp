@@ -187,9 +187,8 @@ TEST_F(SceamStrategyTest, AFrontierLeftBehindInAVisitedRoomJoinsTheTour) {
   EXPECT_EQ(state_.frontier_goals[0], plan.goals[0].position);
 
   // Off, the corner waits for the completion, after room B.
-  StrategyState fresh;
-  fresh.ReportReached(Point2{2, 5});
-  state_ = fresh;
+  state_ = StrategyState{};
+  state_.ReportReached(Point2{2, 5});
   const Plan without = Decide(nodes, Pose2{2, 5, 0});
   ASSERT_EQ(without.goals.size(), 1u);
   EXPECT_EQ(without.goals[0].kind, GoalKind::kViewpoint);
