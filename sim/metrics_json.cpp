@@ -45,6 +45,17 @@ nlohmann::json DecisionsJson(const RunRecord& record) {
   return decisions;
 }
 
+nlohmann::json MissedRoomsJson(const std::vector<MissedRoom>& rooms) {
+  nlohmann::json missed = nlohmann::json::array();
+  for (const MissedRoom& room : rooms) {
+    const BoundingBox& box = room.bounds;
+    missed.push_back({{"room", room.room},
+                      {"area_m2", room.area_m2},
+                      {"bounds", {box.min.x(), box.min.y(), box.max.x(), box.max.y()}}});
+  }
+  return missed;
+}
+
 }  // namespace
 
 nlohmann::json MetricsToJson(const RunMetrics& metrics) {
@@ -65,6 +76,7 @@ nlohmann::json MetricsToJson(const RunMetrics& metrics) {
           {"rooms", metrics.rooms},
           {"rooms_visited", metrics.rooms_visited},
           {"rooms_visited_fraction", Optional(metrics.rooms_visited_fraction)},
+          {"rooms_missed", MissedRoomsJson(metrics.rooms_missed)},
           {"viewpoint_error_mean_m", Optional(metrics.viewpoint_error_mean_m)},
           {"viewpoint_goal_error_mean_m", Optional(metrics.viewpoint_goal_error_mean_m)},
           {"path_repetition", metrics.path_repetition},

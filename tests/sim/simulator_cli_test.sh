@@ -44,6 +44,9 @@ expect "run files" '
 m = json.load(open(t + "/run/metrics.json"))
 assert m["strategy"] == "nearest_frontier" and m["seed"] == 4
 assert 0 < m["metrics"]["area_explored"] <= 1 and m["metrics"]["rooms"] == 3
+missed = m["metrics"]["rooms_missed"]
+assert len(missed) == 3 - m["metrics"]["rooms_visited"], missed
+assert all(len(r["bounds"]) == 4 and r["area_m2"] >= 6 for r in missed), missed
 assert m["wall_clock"]["decision_total_s"] > 0 and m["truth"]["room_truth"] == "generated"
 rows = list(csv.DictReader(open(t + "/run/trajectory.csv")))
 assert len(rows) == m["counts"]["scans"] and "est_x" in rows[0]

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace sceam {
 namespace {
@@ -28,6 +29,7 @@ RoomMap RoomMap::FromBoxes(const std::vector<BoundingBox>& boxes, double min_are
     if (seen) continue;
     rooms.boxes_.push_back(box);
     rooms.areas_m2_.push_back(BoxArea(box));
+    rooms.bounds_.push_back(box);
   }
   return rooms;
 }
@@ -80,8 +82,18 @@ RoomMap RoomMap::FromLabelImage(const GreyImage& image, double resolution_m, con
     rooms.areas_m2_.push_back(sizes[label] * pixel_area);
   }
   rooms.labels_.resize(component.size());
+  const double infinity = std::numeric_limits<double>::infinity();
+  rooms.bounds_.assign(rooms.areas_m2_.size(),
+                       BoundingBox{{infinity, infinity}, {-infinity, -infinity}});
   for (std::size_t i = 0; i < component.size(); ++i) {
-    rooms.labels_[i] = component[i] >= 0 ? room_of[component[i]] : -1;
+    const int room = component[i] >= 0 ? room_of[component[i]] : -1;
+    rooms.labels_[i] = room;
+    if (room < 0) continue;
+    const Point2 corner = origin + resolution_m * Point2(static_cast<double>(i % width),
+                                                         static_cast<double>(i / width));
+    BoundingBox& bounds = rooms.bounds_[room];
+    bounds.min = bounds.min.cwiseMin(corner);
+    bounds.max = bounds.max.cwiseMax(corner + Point2(resolution_m, resolution_m));
   }
   return rooms;
 }

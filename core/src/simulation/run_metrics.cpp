@@ -56,6 +56,12 @@ void CountGoals(const World& world, const RunRecord& record,
   }
   metrics.rooms = world.rooms().size();
   metrics.rooms_visited = static_cast<int>(visited.size());
+  for (int room = 0; room < metrics.rooms; ++room) {
+    if (visited.count(room) == 0) {
+      metrics.rooms_missed.push_back(
+          {room, world.rooms().AreaM2(room), world.rooms().Bounds(room)});
+    }
+  }
   if (metrics.rooms > 0) {
     metrics.rooms_visited_fraction = static_cast<double>(metrics.rooms_visited) / metrics.rooms;
   }

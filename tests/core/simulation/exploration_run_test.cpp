@@ -52,6 +52,8 @@ TEST_P(ExplorationRunTest, ExploresTwoRoomsToCompletion) {
   EXPECT_LT(result.metrics.false_free_percent, 2.0);
   EXPECT_GT(result.metrics.goals_reached, 0);
   EXPECT_LT(result.metrics.trajectory_rms_error_m, 0.2);
+  EXPECT_EQ(result.metrics.rooms_visited, 2);
+  EXPECT_TRUE(result.metrics.rooms_missed.empty());
 }
 
 INSTANTIATE_TEST_SUITE_P(Strategies, ExplorationRunTest,
@@ -124,6 +126,13 @@ TEST(ExplorationRunSeedTest, ADoorNarrowerThanTheRobotEndsWithAFailedGoalAndARea
   EXPECT_LT(result.metrics.explorable_fraction, 0.95);
   EXPECT_GT(result.metrics.explorable_fraction, 0.5);
   EXPECT_GT(result.metrics.area_explored_of_explorable, result.metrics.area_explored);
+  // Room B is the one missed, and the metrics say where it is.
+  ASSERT_EQ(result.metrics.rooms_missed.size(), 1u);
+  const MissedRoom& missed = result.metrics.rooms_missed[0];
+  EXPECT_EQ(missed.room, 1);
+  EXPECT_DOUBLE_EQ(missed.bounds.min.x(), 4.1);
+  EXPECT_DOUBLE_EQ(missed.bounds.max.x(), 8.3);
+  EXPECT_NEAR(missed.area_m2, 4.2 * 4.2, 1e-9);
 }
 
 }  // namespace

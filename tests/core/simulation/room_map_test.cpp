@@ -15,6 +15,8 @@ TEST(RoomMapTest, APointBelongsToTheSmallestBoxHoldingIt) {
   EXPECT_EQ(rooms.RoomAt({8, 8}), 0);
   EXPECT_FALSE(rooms.RoomAt({20.5, 20.5}).has_value());
   EXPECT_DOUBLE_EQ(rooms.AreaM2(1), 9.0);
+  EXPECT_EQ(rooms.Bounds(1).min, Point2(2, 2));
+  EXPECT_EQ(rooms.Bounds(1).max, Point2(5, 5));
 }
 
 TEST(RoomMapTest, LabelImageRoomsAreWhiteComponentsCountedFromTheBottom) {
@@ -36,6 +38,13 @@ TEST(RoomMapTest, LabelImageRoomsAreWhiteComponentsCountedFromTheBottom) {
   const std::optional<int> right = rooms.RoomAt({7.0, 1.0});
   ASSERT_TRUE(left && right);
   EXPECT_NE(*left, *right);
+  // Bounds run along the pixels' outer edges, in the world frame.
+  EXPECT_NEAR(rooms.Bounds(*left).min.x(), 0.0, 1e-9);
+  EXPECT_NEAR(rooms.Bounds(*left).max.x(), 4.9, 1e-9);
+  EXPECT_NEAR(rooms.Bounds(*left).max.y(), 6.0, 1e-9);
+  EXPECT_NEAR(rooms.Bounds(*right).min.x(), 5.0, 1e-9);
+  EXPECT_NEAR(rooms.Bounds(*right).min.y(), 0.0, 1e-9);
+  EXPECT_NEAR(rooms.Bounds(*right).max.y(), 3.0, 1e-9);
   EXPECT_FALSE(rooms.RoomAt({7.0, 5.0}).has_value());  // black, upper right
   EXPECT_FALSE(rooms.RoomAt({-1.0, 1.0}).has_value());
 }

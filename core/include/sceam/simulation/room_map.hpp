@@ -32,6 +32,9 @@ class RoomMap {
 
   int size() const { return static_cast<int>(areas_m2_.size()); }
   double AreaM2(int room) const { return areas_m2_[room]; }
+  // The room's box, or the box around its label pixels: where to look for a room a
+  // run missed.
+  const BoundingBox& Bounds(int room) const { return bounds_[room]; }
   std::optional<int> RoomAt(const Point2& point) const;
 
  private:
@@ -43,6 +46,7 @@ class RoomMap {
   double resolution_m_ = 0.0;
   Point2 origin_{0.0, 0.0};
   std::vector<double> areas_m2_;
+  std::vector<BoundingBox> bounds_;
 };
 
 }  // namespace sceam

@@ -26,6 +26,13 @@ struct RunMetricsOptions {
   ExplorableOptions explorable;
 };
 
+// A scored room no reached goal (nor the start) lay in.
+struct MissedRoom {
+  int room = 0;
+  double area_m2 = 0.0;
+  BoundingBox bounds;
+};
+
 struct RunMetrics {
   double area_explored = 0.0;  // fraction of the true free cells the map marks free
   double false_free_percent = 0.0;
@@ -46,6 +53,7 @@ struct RunMetrics {
   int rooms = 0;
   int rooms_visited = 0;  // rooms where the robot stood at a reached goal or started
   std::optional<double> rooms_visited_fraction;  // none without room ground truth
+  std::vector<MissedRoom> rooms_missed;
   std::optional<double> viewpoint_error_mean_m;  // none without goals or viewpoints
   // The same over the goals the strategy proposed as viewpoints (none for frontier
   // strategies): SCEAM's predictions without its completion's frontiers.
