@@ -24,12 +24,11 @@ RoomMap RoomMap::FromBoxes(const std::vector<BoundingBox>& boxes, double min_are
   RoomMap rooms;
   for (const BoundingBox& box : boxes) {
     if (BoxArea(box) < min_area_m2) continue;
-    const bool seen = std::any_of(rooms.boxes_.begin(), rooms.boxes_.end(),
+    const bool seen = std::any_of(rooms.bounds_.begin(), rooms.bounds_.end(),
                                   [&](const BoundingBox& kept) { return SameBox(kept, box); });
     if (seen) continue;
-    rooms.boxes_.push_back(box);
-    rooms.areas_m2_.push_back(BoxArea(box));
     rooms.bounds_.push_back(box);
+    rooms.areas_m2_.push_back(BoxArea(box));
   }
   return rooms;
 }
@@ -108,7 +107,7 @@ std::optional<int> RoomMap::RoomAt(const Point2& point) const {
   }
   std::optional<int> best;
   for (int room = 0; room < size(); ++room) {
-    if (InBox(point, boxes_[room]) && (!best || areas_m2_[room] < areas_m2_[*best])) best = room;
+    if (InBox(point, bounds_[room]) && (!best || areas_m2_[room] < areas_m2_[*best])) best = room;
   }
   return best;
 }

@@ -38,7 +38,9 @@ class RoomMap {
   std::optional<int> RoomAt(const Point2& point) const;
 
  private:
-  std::vector<BoundingBox> boxes_;
+  // Each room's box: the room itself for box rooms (RoomAt tests them), the extent of its
+  // pixels for a label raster.
+  std::vector<BoundingBox> bounds_;
   // Label raster, row 0 at the bottom; -1 where no scored room is.
   std::vector<int> labels_;
   int width_ = 0;
@@ -46,7 +48,6 @@ class RoomMap {
   double resolution_m_ = 0.0;
   Point2 origin_{0.0, 0.0};
   std::vector<double> areas_m2_;
-  std::vector<BoundingBox> bounds_;
 };
 
 }  // namespace sceam
